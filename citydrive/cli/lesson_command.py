@@ -11,7 +11,7 @@ from pathlib import Path
 from citydrive.cli.interactive import NoDisplayError, run_interactive_lesson
 from citydrive.cli.server_commands import add_serve_arguments, lesson_speed, start_serving
 from citydrive.lesson.catalogue import find_lesson, lesson_files
-from citydrive.lesson.loop import run_lesson
+from citydrive.lesson.loop import LessonOutcome, run_lesson
 from citydrive.lesson.spec import MISBEHAVIOURS, LessonSpec, load_lesson
 from citydrive.physics.registry import ENGINE_NAMES
 from citydrive.report import ReportListener, default_db_path
@@ -114,28 +114,14 @@ def run_lesson_command(args: argparse.Namespace) -> int:
         db=None if args.no_history else (args.db or default_db_path()),
         say=lambda line: print(line, file=sys.stderr),
     )
-    say = lambda line: print(line, flush=True)  # noqa: E731
     # The server takes the lesson's control when the lesson starts (LessonInfo.control).
     server = start_serving(args, None)
     listeners = [reporter] if server is None else [server, reporter]
-    outcome = None
-    if not args.headless and args.driver is None:
-        try:
-            outcome = run_interactive_lesson(
-                spec.with_overrides(driver=f"person:{args.device or 'auto'}"),
-                out,
-                device_profile=args.device,
-                progress=say,
-                warn=say,
-                extra_listeners=listeners,
-                speed=args.speed or 1.0,
-            )
-        except NoDisplayError as error:
-            print(f"{error}: running headless with the {spec.driver}", file=sys.stderr)
-    if outcome is None:
-        outcome = run_lesson(
-            spec, out, progress=say, warn=say, listeners=listeners, speed=lesson_speed(args)
-        )
+    try:
+        outcome = _drive(spec, out, args, listeners)
+    finally:
+        if server is not None:
+            server.stop()
     print(
         f"ended after {outcome.simulated_seconds:.1f} s and {outcome.distance:.0f} m: "
         f"{outcome.reason}"
@@ -147,3 +133,24 @@ def run_lesson_command(args: argparse.Namespace) -> int:
     )
     print(f"log, lesson, summary, violations and report in {outcome.out_dir}")
     return 0 if outcome.completed else 1
+
+
+def _drive(spec, out: Path, args: argparse.Namespace, listeners: list) -> LessonOutcome:
+    """Run the lesson with a person at the wheel when there can be one, else headless."""
+    say = lambda line: print(line, flush=True)  # noqa: E731
+    if not args.headless and args.driver is None:
+        try:
+            return run_interactive_lesson(
+                spec.with_overrides(driver=f"person:{args.device or 'auto'}"),
+                out,
+                device_profile=args.device,
+                progress=say,
+                warn=say,
+                extra_listeners=listeners,
+                speed=args.speed or 1.0,
+            )
+        except NoDisplayError as error:
+            print(f"{error}: running headless with the {spec.driver}", file=sys.stderr)
+    return run_lesson(
+        spec, out, progress=say, warn=say, listeners=listeners, speed=lesson_speed(args)
+    )

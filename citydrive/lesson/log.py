@@ -1,7 +1,8 @@
 """The lesson log: one JSON object a line, written as the lesson runs.
 
 Line 1 is the header (the resolved lesson, car, engine, seed), then one line a tick, then
-an end line with why the lesson ended. Lines are flushed at least once a simulated second,
+an end line with why the lesson ended (and, under `events`, any instructor message that came
+after the last tick). Lines are flushed at least once a simulated second,
 so a killed process leaves a readable log up to its last second; `read_log` skips a torn
 last line. Nothing in it depends on the wall clock: the same lesson and seed give the same
 bytes.

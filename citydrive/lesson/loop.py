@@ -21,7 +21,7 @@ from citydrive.drivers.script import ScriptSource
 from citydrive.lesson.control import LessonControl, Pacer
 from citydrive.lesson.listeners import LessonInfo, LessonListener, TickReport
 from citydrive.lesson.log import LessonLog
-from citydrive.lesson.records import tick_record, write_json
+from citydrive.lesson.records import message_events, tick_record, write_json
 from citydrive.lesson.spec import LessonSpec
 from citydrive.physics.registry import make_engine
 from citydrive.rules import LessonFacts, RuleBook, judge, load_profile
@@ -197,7 +197,11 @@ def run_lesson(
     except CityError as error:
         reason = f"the simulation failed: {error}"
     finally:
-        log.end({"t": t, "reason": reason, "completed": completed})
+        # Messages sent after the last tick (say, just before "end") still reach the log.
+        late = message_events(control.take_messages())
+        log.end(
+            {"t": t, "reason": reason, "completed": completed, **({"events": late} if late else {})}
+        )
         violations = book.finish(snapshot)
         verdict = judge(violations, profile)
         write_json(

@@ -17,10 +17,7 @@ def tick_record(
         for w in warnings
     ]
     events += [{"type": "violation", **v.to_dict()} for v in violations]
-    events += [
-        {"type": "note" if m.note else "message", "from": m.source, "text": m.text}
-        for m in messages
-    ]
+    events += message_events(messages)
     stop = snapshot.next_stop
     return {
         "t": t,
@@ -45,6 +42,14 @@ def tick_record(
         "stop": None if stop is None else [round(stop.distance, 2), stop.link_state],
         "events": events,
     }
+
+
+def message_events(messages) -> list[dict[str, Any]]:
+    """Instructor messages and notes as log events."""
+    return [
+        {"type": "note" if m.note else "message", "from": m.source, "text": m.text}
+        for m in messages
+    ]
 
 
 def snapshot_events(snapshot) -> list[dict[str, Any]]:

@@ -6,10 +6,22 @@ from __future__ import annotations
 import argparse
 import io
 import threading
+import time
 
-from server_helpers import Recorder, run_with, serve, short_lesson, streaming_clients, wait_until
+from server_helpers import (
+    RawClient,
+    Recorder,
+    free_port,
+    run_with,
+    serve,
+    short_lesson,
+    streaming_clients,
+    wait_until,
+)
 
 from citydrive.cli import server_commands
+from citydrive.cli.main import main
+from citydrive.lesson.log import read_log
 from citydrive.server.console import (
     ConsoleInput,
     ConsoleView,
@@ -182,3 +194,40 @@ def test_serve_options_start_a_server(capsys):
         assert "token" in str(error)
     else:
         raise AssertionError("served off loopback without a token")
+
+
+def _connect_when_listening(port: int, first: bytes) -> RawClient:
+    deadline = time.monotonic() + 30.0
+    while True:
+        try:
+            return RawClient(port, first)
+        except ConnectionRefusedError:
+            if time.monotonic() > deadline:
+                raise
+            time.sleep(0.05)
+
+
+def test_lesson_run_serve_takes_messages_and_an_end_from_a_client(tmp_path, capsys):
+    port = free_port()
+    out = tmp_path / "served"
+    command = ["lesson", "run", "first-drive", "--headless", "--no-history"]
+    command += ["--serve", f"127.0.0.1:{port}", "--speed", "10", "--out", str(out)]
+    result = {}
+    lesson = threading.Thread(target=lambda: result.setdefault("code", main(command)))
+    lesson.start()
+    client = _connect_when_listening(port, b"JSON\n")
+    client.wait_for("tick", timeout=30.0)
+    client.send(b'{"cmd": "message", "text": "Mirrors before you signal"}\n')
+    client.wait_for("ack")
+    client.send(b'{"cmd": "end"}\n')
+    lesson.join(60.0)
+    assert not lesson.is_alive(), "the lesson did not end when the client asked"
+    assert result["code"] == 1, "a lesson ended early is not a completed lesson"
+    ended = client.wait_for("end")
+    client.close()
+    log = read_log(out / "lesson.jsonl")
+    events = [e for tick in log.ticks for e in tick["events"]] + log.end.get("events", [])
+    messages = [e["text"] for e in events if e["type"] == "message"]
+    assert messages == ["Mirrors before you signal"]
+    assert "ended by client" in ended["reason"]
+    assert f"serving the lesson on 127.0.0.1:{port}" in capsys.readouterr().out
