@@ -3,7 +3,7 @@
     python tools/rule_matrix.py
 
 Prints a Markdown table for BENCHMARKS.md; the diagonal should be 1 and the rest 0. A last
-row drives the three shipped lessons carefully (no knob), which should give no violation.
+row drives every shipped lesson carefully (no knob), which should give no violation.
 """
 
 from __future__ import annotations
@@ -32,17 +32,16 @@ def main() -> None:
     print("| scenario | " + " | ".join(rules) + " |")
     print("|---|" + "---|" * len(rules))
     for demo in DEMONSTRATIONS:
-        spec = find_lesson(demo.lesson).with_overrides(
-            duration=demo.duration, misbehave=(demo.knob,), traffic_vph=demo.traffic_vph
-        )
-        found = counts(spec)
+        found = counts(demo.lesson_spec())
         print(
             f"| `{demo.knob}` ({demo.lesson}) | " + " | ".join(str(found[r]) for r in rules) + " |"
         )
     careful = Counter()
-    for name in lesson_files():
+    names = lesson_files()
+    for name in names:
         careful += counts(find_lesson(name))
-    print("| careful, all three lessons | " + " | ".join(str(careful[r]) for r in rules) + " |")
+    row = " | ".join(str(careful[r]) for r in rules)
+    print(f"| careful, all {len(names)} shipped lessons | {row} |")
 
 
 if __name__ == "__main__":

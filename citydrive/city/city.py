@@ -16,11 +16,13 @@ from pathlib import Path
 from citydrive.cars.spec import CarSpec
 from citydrive.city._libsumo import LIBSUMO_ERRORS
 from citydrive.city._libsumo import libsumo as ls
+from citydrive.city.director import SetPieceDirector
 from citydrive.city.ego import CONTEXT_RANGE, EGO_ID, EgoBridge
 from citydrive.city.errors import CityError
 from citydrive.city.geometry import RoadGeometry
 from citydrive.city.observer import SnapshotBuilder
 from citydrive.city.pose import Pose
+from citydrive.city.set_pieces import SetPiece
 from citydrive.city.snapshot import WorldSnapshot
 from citydrive.city.sumo_process import STEP_LENGTH, SumoProcess
 from citydrive.city.traffic import TrafficSpec, traffic_file
@@ -39,7 +41,7 @@ class TickCosts:
 
     ticks: int = 0
     move: float = 0.0
-    """Placing the ego (moveToXY, setSpeed, setSignals)."""
+    """Placing the ego (moveToXY, setSpeed, setSignals) and starting set pieces."""
     step: float = 0.0
     """SUMO's simulationStep."""
     snapshot: float = 0.0
@@ -73,6 +75,7 @@ class City:
         ego_id: the learner's SUMO vehicle id.
         context_range: radius within which other vehicles are reported [m].
         traffic_seed: seed of the background trips if not `seed`.
+        set_pieces: traffic arranged on purpose (`city.set_pieces`).
     """
 
     def __init__(
@@ -92,6 +95,7 @@ class City:
         ego_id: str = EGO_ID,
         context_range: float = CONTEXT_RANGE,
         traffic_seed: int | None = None,
+        set_pieces: Sequence[SetPiece] = (),
     ):
         self.net_path = Path(net_path)
         self.geometry = geometry if geometry is not None else RoadGeometry.load(self.net_path)
@@ -112,6 +116,9 @@ class City:
         self.ego_id = ego_id
         self.context_range = context_range
         self._route = tuple(route_edges)
+        self.set_pieces = tuple(set_pieces)
+        self._director: SetPieceDirector | None = None
+        self._last_snapshot: WorldSnapshot | None = None
         self._process: SumoProcess | None = None
         self._ego: EgoBridge | None = None
         self._snapshots: SnapshotBuilder | None = None
@@ -168,6 +175,9 @@ class City:
                 process, self.geometry, self.ego_car, self._route, self.ego_id, self.context_range
             )
             self._ego.insert(initial_state)
+            self._director = SetPieceDirector(self.set_pieces, self.geometry, process.call)
+            self._director.begin()
+            self._last_snapshot = None
             self._snapshots = SnapshotBuilder(self.geometry, self._ego, self.ego_car)
             self.costs = TickCosts()
         except BaseException:
@@ -190,6 +200,8 @@ class City:
         clock = time.perf_counter
         started = clock()
         ego.move(ego_state, indicator)
+        if self._director is not None:
+            self._director.before_step(self._last_snapshot)
         moved = clock()
         if t is None:
             process.step()
@@ -203,6 +215,7 @@ class City:
             reading = ego.read()
             route_ahead = ego.keep_route_ahead(reading) if reading is not None else ()
             snapshot = snapshots.build(self.time, ego_state, indicator, reading, route_ahead)
+            self._last_snapshot = snapshot
         except LIBSUMO_ERRORS as error:
             raise process.error(error, "reading the city after the step") from error
         done = clock()
@@ -224,7 +237,7 @@ class City:
     def close(self) -> None:
         """Close SUMO; safe to call more than once."""
         process = self._process
-        self._process = self._ego = self._snapshots = None
+        self._process = self._ego = self._snapshots = self._director = None
         if process is not None:
             process.close()
 

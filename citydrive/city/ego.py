@@ -40,7 +40,7 @@ MATCH_THRESHOLD = 10.0
 MIN_EDGES_AHEAD = 2
 """Edges kept on the ego's route beyond its current one."""
 
-CONTEXT_RANGE = 60.0
+CONTEXT_RANGE = 100.0
 """Radius of the context subscription that reads nearby vehicles [m]."""
 
 SIGNAL_RIGHT, SIGNAL_LEFT, SIGNAL_HAZARD, SIGNAL_BACKDRIVE = 1 << 0, 1 << 1, 1 << 2, 1 << 7

@@ -244,6 +244,8 @@ class SnapshotBuilder:
         if not found or not found[0]:
             return None
         vid, gap = found
+        if gap < -self.car.length:
+            return None  # driven through it: SUMO still lists it ahead, with a growing overlap
         speed = next((v.speed for v in nearby if v.id == vid), None)
         if speed is None:
             speed = ls.vehicle.getSpeed(vid)

@@ -159,7 +159,7 @@ class WorldSnapshot:
     leader: Leader | None
     """Nearest vehicle ahead in the ego's physical direction of travel."""
     nearby: tuple[NearbyVehicle, ...]
-    """Other vehicles within the context range (about 60 m) of the ego."""
+    """Other vehicles within the context range (about 100 m) of the ego."""
     collisions: tuple[str, ...]
     """Ids of vehicles in contact with the ego this tick, sorted."""
     signals: Mapping[str, str] = field(default_factory=dict)

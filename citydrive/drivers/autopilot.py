@@ -20,6 +20,9 @@ from citydrive.physics.types import Controls, VehicleState
 
 COMFORT_DECELERATION = 2.0
 """Planned braking [m/s^2]."""
+FIRM_DECELERATION = 3.5
+"""Braking the autopilot still uses to stop at a give-way line for a vehicle with priority;
+nearer than that it has committed and goes on [m/s^2]."""
 AMBER_STOP_DECELERATION = 3.0
 """Amber: the autopilot stops if this deceleration is enough (it needs no reaction time);
 otherwise it goes on without slowing [m/s^2]."""
@@ -131,7 +134,11 @@ class Autopilot:
             target = min(target, HESITATE_SHARE * snapshot.speed_limit)
         if t < MOVE_OFF_SIGNAL:
             target, indicator = 0.0, "left"  # look and signal before moving off
-        emergency = snapshot is not None and _emergency(state, snapshot.leader)
+        emergency = (
+            snapshot is not None
+            and "ignore_leader" not in self._active
+            and _emergency(state, snapshot.leader)
+        )
         pedals = self.pedal_work.pedals(t, state, target, emergency)
         if "harsh_brake" in self._active:
             return Controls(steer=steer, brake=1.0, clutch=1.0, indicator=indicator)
@@ -190,9 +197,11 @@ class Autopilot:
             if stop is not None and stop.junction_id == self.memory.amber_go:
                 target = max(target, v)
             elif snapshot.in_junction:
-                self.memory.amber_go = None
+                self.memory.amber_go = self.memory.cleared_junction = None
             if "tailgate" in self._active:
                 following = _following_speed(v, snapshot.leader, TAILGATE_TIME_GAP, TAILGATE_GAP)
+            elif "ignore_leader" in self._active:
+                following = math.inf
             else:
                 following = _following_speed(v, snapshot.leader, TIME_GAP, STANDSTILL_GAP)
             target = min(target, following)
@@ -207,6 +216,8 @@ class Autopilot:
         distance = stop.distance - STOP_LINE_MARGIN - v * PREVIEW_TIME
         state = stop.link_state
         if "run_red" in self._active and state in (*STOP_STATES, "y"):
+            return math.inf
+        if "run_amber" in self._active and state == "y":
             return math.inf
         if "roll_stop" in self._active and state in STOP_SIGN_STATES:
             state = "m"
@@ -230,8 +241,13 @@ class Autopilot:
                     return math.inf
             return _stop_speed(distance)
         if state in YIELD_STATES:
-            if distance < 20.0 and not self._clear_to_go(snapshot):
-                return _stop_speed(distance)
+            if distance < 20.0 and "no_yield" not in self._active:
+                to_line = max(stop.distance, 0.0) / max(v, YIELD_SPEED)
+                if not self._clear_to_go(snapshot, lead_time=to_line):
+                    return _stop_speed(distance)
+                room = stop.distance - STOP_LINE_MARGIN
+                if room < v * v / (2 * FIRM_DECELERATION):
+                    memory.cleared_junction = stop.junction_id  # too late to stop: go on
             return math.sqrt(YIELD_SPEED**2 + 2 * COMFORT_DECELERATION * max(distance, 0.0))
         return math.inf
 
@@ -245,9 +261,12 @@ class Autopilot:
                 return change.side
         return "off"
 
-    def _clear_to_go(self, snapshot: Any, lane_change_side: str | None = None) -> bool:
-        """No vehicle with priority close in time to the car's path (junctions), or no
-        vehicle beside the car in the lane it wants (lane changes)."""
+    def _clear_to_go(
+        self, snapshot: Any, lane_change_side: str | None = None, lead_time: float = 0.0
+    ) -> bool:
+        """No vehicle with priority within `GAP_ACCEPTANCE_TIME` of the car's path once the
+        car is there, `lead_time` [s] from now (junctions), or no vehicle beside the car in
+        the lane it wants (lane changes)."""
         ego = snapshot.ego
         cos_h, sin_h = math.cos(ego.heading), math.sin(ego.heading)
         for other in snapshot.nearby:
@@ -268,7 +287,7 @@ class Autopilot:
             heading_x, heading_y = math.cos(other.heading), math.sin(other.heading)
             closing = -(dx * heading_x + dy * heading_y)  # its distance along its way to us
             distance = math.hypot(dx, dy)
-            if closing > 0 and distance / other.speed < GAP_ACCEPTANCE_TIME:
+            if closing > 0 and distance / other.speed < GAP_ACCEPTANCE_TIME + lead_time:
                 return False
         return True
 

@@ -11,6 +11,9 @@ from dataclasses import dataclass
 KNOBS = {
     "speeding": "drive VALUE km/h over the limit (default 20)",
     "run_red": "drive on through red",
+    "run_amber": "drive on through amber even with room to stop",
+    "no_yield": "drive into junctions without giving way to traffic with priority",
+    "ignore_leader": "do not brake for the vehicle ahead",
     "roll_stop": "roll through stop signs without stopping",
     "no_indicator": "never indicate",
     "tailgate": "keep a 0.5 s gap instead of 2 s",

@@ -143,6 +143,7 @@ def run_lesson(
             route,
             geometry=geometry,
             traffic_seed=spec.traffic_seed,
+            set_pieces=spec.set_pieces,
         )
         with city:
             state = engine.initial_state(*city.start_pose())

@@ -10,6 +10,13 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
+from citydrive.city.set_pieces import FIELDS as SET_PIECE_FIELDS
+from citydrive.city.set_pieces import (
+    SetPiece,
+    SetPieceError,
+    parse_set_piece,
+    set_piece_document,
+)
 from citydrive.drivers.misbehaviour import KNOBS, parse_knob
 from citydrive.files import FileValueError, read_yaml
 from citydrive.physics.registry import ENGINE_NAMES
@@ -32,6 +39,8 @@ KEYS = {
     "driver": "'autopilot' or 'script:FILE'",
     "seed": "a whole number",
     "misbehave": "a list of knobs such as 'speeding=20@edge=J5_J6'",
+    "set_pieces": "a list of mappings, each with 'kind' (one of "
+    f"{', '.join(SET_PIECE_FIELDS)}) and its keys",
 }
 REQUIRED = ("name", "network", "route", "car")
 
@@ -65,6 +74,8 @@ class LessonSpec:
     driver: str = "autopilot"
     seed: int = 1
     misbehave: tuple[str, ...] = ()
+    set_pieces: tuple[SetPiece, ...] = ()
+    """Traffic arranged on purpose: a stopped car, an amber light, a car with priority."""
     candidate: str | None = None
     """Who drives, for the report and the history."""
     source: Path | None = field(default=None, compare=False)
@@ -96,6 +107,7 @@ class LessonSpec:
             "driver": self.driver,
             "seed": self.seed,
             "misbehave": list(self.misbehave),
+            "set_pieces": [set_piece_document(piece) for piece in self.set_pieces],
             "candidate": self.candidate,
         }
 
@@ -162,6 +174,7 @@ def parse_lesson(document: Any, path: Path) -> LessonSpec:
             parse_knob(knob)
         except ValueError as error:
             raise LessonFileError(path, "misbehave", str(error)) from None
+    set_pieces = _set_pieces(document.get("set_pieces", []), path)
     return LessonSpec(
         name=text("name"),
         network=network,
@@ -178,8 +191,22 @@ def parse_lesson(document: Any, path: Path) -> LessonSpec:
         driver=driver,
         seed=seed,
         misbehave=tuple(misbehave),
+        set_pieces=set_pieces,
         source=path,
     )
+
+
+def _set_pieces(value: Any, path: Path) -> tuple[SetPiece, ...]:
+    if not isinstance(value, list):
+        raise LessonFileError(path, "set_pieces", KEYS["set_pieces"], value)
+    pieces = []
+    for index, mapping in enumerate(value):
+        try:
+            pieces.append(parse_set_piece(mapping))
+        except SetPieceError as error:
+            key = f"set_pieces[{index}]" + (f".{error.key}" if error.key else "")
+            raise LessonFileError(path, key, error.expected, error.got) from None
+    return tuple(pieces)
 
 
 def _route(value: Any, path: Path) -> tuple[tuple[str, ...] | None, str | None, str | None]:

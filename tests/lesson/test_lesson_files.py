@@ -14,8 +14,13 @@ from citydrive.lesson.spec import LessonFileError, load_lesson
 FIRST_DRIVE = lesson_files()["first-drive"]
 
 
-def test_three_lessons_ship_for_the_artificial_city():
-    assert set(lesson_files()) == {"first-drive", "signals-and-stops", "long-mixed"}
+def test_four_lessons_ship_for_the_artificial_city():
+    assert set(lesson_files()) == {
+        "first-drive",
+        "signals-and-stops",
+        "long-mixed",
+        "junction-decisions",
+    }
     for path in lesson_files().values():
         spec = load_lesson(path)
         assert spec.network.name == "artificial-city.net.xml" and spec.route_edges

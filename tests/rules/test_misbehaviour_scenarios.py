@@ -8,7 +8,6 @@ from pathlib import Path
 
 import pytest
 
-from citydrive.lesson.catalogue import find_lesson
 from citydrive.lesson.log import read_log
 from citydrive.lesson.loop import run_lesson
 from citydrive.rules.demonstrations import DEMONSTRATIONS
@@ -82,23 +81,23 @@ ONSET = {
     ),
     "stall": lambda ts: first(ts, lambda t: not t["engine_running"]),
     "off_route": lambda ts: first(ts, lambda t: t["edge"] == "J2_J7"),
+    "collision": lambda ts: first(
+        ts, lambda t: t["leader_gap"] is not None and t["leader_gap"] <= 0
+    ),
+    "amber": lambda ts: entry_time(ts, "J11"),
+    "failure_to_yield": lambda ts: entry_time(ts, "J5"),
 }
 
 
-def run_scenario(tmp_path: Path, lesson: str, knob: str, duration: float, vph) -> tuple[list, list]:
-    spec = find_lesson(lesson).with_overrides(
-        duration=float(duration), misbehave=(knob,), traffic_vph=vph
-    )
-    run_lesson(spec, tmp_path)
+def run_scenario(tmp_path: Path, demo) -> tuple[list, list]:
+    run_lesson(demo.lesson_spec(), tmp_path)
     violations = json.loads((tmp_path / "violations.json").read_text())["violations"]
     return violations, read_log(tmp_path).ticks
 
 
 @pytest.mark.parametrize("demo", DEMONSTRATIONS, ids=[d.knob for d in DEMONSTRATIONS])
 def test_knob_gives_exactly_its_violation(tmp_path, demo):
-    violations, ticks = run_scenario(
-        tmp_path, demo.lesson, demo.knob, demo.duration, demo.traffic_vph
-    )
+    violations, ticks = run_scenario(tmp_path, demo)
     rule, place, when = demo.rule, demo.place, ONSET[demo.rule]
     assert [v["rule"] for v in violations] == [rule], violations
     violation = violations[0]

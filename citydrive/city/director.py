@@ -1,0 +1,187 @@
+"""`SetPieceDirector` puts a lesson's set pieces into the running SUMO: the standing cars when
+the lesson starts, the others once, the first tick the learner's car reaches their trigger.
+Everything is placed from the learner's position, so the same lesson and seed give the same
+set piece, whatever the timing of the signals or the traffic.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+from citydrive.city._libsumo import libsumo as ls
+from citydrive.city.errors import CityError
+from citydrive.city.geometry import RoadGeometry
+from citydrive.city.set_pieces import AmberOnApproach, PriorityCar, SetPiece, StoppedCar
+
+HELD_FOR = 1.0e6
+"""How long a held phase lasts unless the set piece ends it [s]."""
+HOLD_DISTANCE = 150.0
+"""An amber set piece holds its signal green for the learner from this far off [m]."""
+HAZARD_LIGHTS = 4
+"""SUMO's signal bit of the hazard lights (VEH_SIGNAL_BLINKER_EMERGENCY)."""
+
+
+class SetPieceDirector:
+    """Puts a lesson's set pieces into the running SUMO.
+
+    Args:
+        pieces: the set pieces.
+        geometry: the network, to check the pieces against it.
+        call: runs one libsumo function, turning its errors into `CityError`
+            (`SumoProcess.call`).
+
+    Raises:
+        CityError: a set piece names an edge, lane or junction the network lacks.
+    """
+
+    def __init__(self, pieces: Sequence[SetPiece], geometry: RoadGeometry, call):
+        for piece in pieces:
+            _check(piece, geometry)
+        self.geometry = geometry
+        self._call = call
+        self._pieces = tuple(pieces)
+        self._state = ["waiting"] * len(self._pieces)
+        """Per piece: waiting, held (an amber piece holding green) or done."""
+        self._green_phase: dict[int, int] = {}
+
+    def vehicle_id(self, index: int) -> str:
+        """The SUMO id of the car set piece `index` puts in."""
+        return f"set_piece_{index}_{self._pieces[index].kind}"
+
+    def begin(self) -> None:
+        """Add the standing cars (they enter with the next step)."""
+        for index, piece in enumerate(self._pieces):
+            if isinstance(piece, StoppedCar):
+                self._add_stopped_car(index, piece)
+                self._state[index] = "done"
+
+    def before_step(self, snapshot: Any) -> None:
+        """Start the pieces whose trigger the learner has reached (`snapshot`: the last one,
+        None before the first step)."""
+        if snapshot is None:
+            return
+        for index, piece in enumerate(self._pieces):
+            if self._state[index] == "done":
+                continue
+            if isinstance(piece, AmberOnApproach):
+                self._amber(index, piece, snapshot)
+            elif isinstance(piece, PriorityCar):
+                stop = snapshot.next_stop
+                if (
+                    stop is not None
+                    and stop.junction_id == piece.junction
+                    and stop.distance <= piece.trigger_distance
+                ):
+                    self._add_priority_car(index, piece)
+                    self._state[index] = "done"
+
+    def _add_stopped_car(self, index: int, piece: StoppedCar) -> None:
+        vid = self.vehicle_id(index)
+
+        def add() -> None:
+            ls.route.add(f"{vid}_route", [piece.edge])
+            ls.vehicle.add(
+                vid,
+                f"{vid}_route",
+                depart="now",
+                departLane=str(piece.lane),
+                departPos=f"{piece.position:.2f}",
+                departSpeed="0",
+            )
+            ls.vehicle.setSpeed(vid, 0.0)
+            ls.vehicle.setSignals(vid, HAZARD_LIGHTS)
+
+        self._call(f"adding the stopped car of set piece {index}", add)
+
+    def _add_priority_car(self, index: int, piece: PriorityCar) -> None:
+        vid = self.vehicle_id(index)
+        first = piece.route[0]
+        speed = self.geometry.speed_limit(self.geometry.start_lane(first))
+        position = max(self.geometry.edge_length(first) - speed * piece.arrival_time, 0.0)
+
+        def add() -> None:
+            ls.route.add(f"{vid}_route", list(piece.route))
+            ls.vehicle.add(
+                vid,
+                f"{vid}_route",
+                depart="now",
+                departLane="best",
+                departPos=f"{position:.2f}",
+                departSpeed=f"{speed:.2f}",
+            )
+
+        self._call(f"adding the car with priority of set piece {index}", add)
+
+    def _amber(self, index: int, piece: AmberOnApproach, snapshot: Any) -> None:
+        signal = snapshot.next_signal
+        if signal is None or signal.tls_id != piece.junction:
+            return
+        tls = piece.junction
+        if self._state[index] == "waiting" and signal.distance <= HOLD_DISTANCE:
+            link = signal.link_index
+            green = self._call(f"reading the plan of {tls}", _green_before_amber, tls, link)
+            if green is None:
+                raise CityError(
+                    f"set piece {index} ({piece.kind}): the signal plan of '{tls}' has no "
+                    f"green followed by amber for link {signal.link_index}"
+                )
+            self._green_phase[index] = green
+            self._call(f"holding {tls} green", _set_phase, tls, green, HELD_FOR)
+            self._state[index] = "held"
+        speed = snapshot.ego.speed
+        if (
+            self._state[index] == "held"
+            and speed > 0.5
+            and signal.distance / speed <= piece.time_to_line
+        ):
+            amber = self._green_phase[index] + 1
+            self._call(f"turning {tls} amber", _set_phase, tls, amber, piece.amber_duration)
+            self._state[index] = "done"
+
+
+def _green_before_amber(tls: str, link: int) -> int | None:
+    """Index of the phase of `tls`'s running plan that is green for `link` and is followed
+    by an amber phase for it."""
+    program = ls.trafficlight.getProgram(tls)
+    logic = next(p for p in ls.trafficlight.getAllProgramLogics(tls) if p.programID == program)
+    states = [phase.state for phase in logic.phases]
+    for i in range(len(states) - 1):
+        if states[i][link] in "Gg" and states[i + 1][link] in "yY":
+            return i
+    return None
+
+
+def _set_phase(tls: str, phase: int, duration: float | None) -> None:
+    ls.trafficlight.setPhase(tls, phase)
+    if duration is not None:
+        ls.trafficlight.setPhaseDuration(tls, duration)
+
+
+def _check(piece: SetPiece, geometry: RoadGeometry) -> None:
+    """Raise `CityError` unless `piece` fits the network."""
+    try:
+        _check_on_network(piece, geometry)
+    except CityError as error:
+        raise CityError(f"set piece {piece.kind}: {error}") from None
+
+
+def _check_on_network(piece: SetPiece, geometry: RoadGeometry) -> None:
+    if isinstance(piece, StoppedCar):
+        lanes = geometry.edge_lanes(piece.edge)
+        if piece.lane >= len(lanes):
+            raise CityError(f"edge '{piece.edge}' has {len(lanes)} lane(s), no lane {piece.lane}")
+        length = geometry.edge_length(piece.edge)
+        if piece.position > length:
+            raise CityError(f"{piece.position} m is beyond edge '{piece.edge}' ({length:.1f} m)")
+    elif isinstance(piece, AmberOnApproach):
+        if geometry.junction_type(piece.junction) != "traffic_light":
+            raise CityError(f"junction '{piece.junction}' has no traffic light")
+        if not math.isfinite(piece.time_to_line):
+            raise CityError("the time to the line must be a finite number of seconds")
+    else:
+        geometry.junction_type(piece.junction)  # the junction exists
+        geometry.check_route(piece.route)
+        if geometry.edge_end_junction(piece.route[0]) != piece.junction:
+            raise CityError(f"edge '{piece.route[0]}' does not lead into '{piece.junction}'")

@@ -1,0 +1,162 @@
+"""Set pieces: traffic an examiner arranges on purpose, placed by where the learner is.
+
+A lesson may ask for a car standing on the road, a signal that turns amber as the learner
+comes up to it, or a car with priority that reaches a junction just as the learner does.
+This module holds what a set piece is and how a lesson file writes it;
+`citydrive.city.director` puts them into SUMO.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+
+@dataclass(frozen=True)
+class StoppedCar:
+    """A broken-down car standing on `edge`, lane `lane`, its front `position` metres from
+    the start of the edge, hazard lights on, for the whole lesson. It blocks its lane."""
+
+    edge: str
+    position: float
+    """[m]"""
+    lane: int = 0
+
+    kind = "stopped_car"
+
+
+@dataclass(frozen=True)
+class AmberOnApproach:
+    """The signal at `junction` shows green to the learner as the car comes up (from
+    `director.HOLD_DISTANCE`) and turns amber when the car is `time_to_line` seconds from the stop
+    line at its speed (for `amber_duration`, if given); then the signal plan runs on."""
+
+    junction: str
+    time_to_line: float
+    """[s]"""
+    amber_duration: float | None = None
+    """How long this amber lasts [s]; None keeps the signal plan's."""
+
+    kind = "amber_on_approach"
+
+
+@dataclass(frozen=True)
+class PriorityCar:
+    """A car with priority on `route` (its first edge leads into `junction`), added when the
+    learner is `trigger_distance` metres from its stop line at `junction`, where it reaches
+    the junction `arrival_time` seconds later at the speed limit of its road."""
+
+    junction: str
+    route: tuple[str, ...]
+    trigger_distance: float
+    """[m]"""
+    arrival_time: float
+    """[s]"""
+
+    kind = "priority_car"
+
+
+SetPiece = StoppedCar | AmberOnApproach | PriorityCar
+
+FIELDS: dict[str, dict[str, str]] = {
+    StoppedCar.kind: {
+        "edge": "an edge id",
+        "position_m": "a distance from the start of the edge in metres (> 0)",
+        "lane": "a lane index (0 is the right-most lane)",
+    },
+    AmberOnApproach.kind: {
+        "junction": "the id of a junction with a traffic light",
+        "time_to_line_s": "seconds from the stop line at the car's speed (> 0)",
+        "amber_s": "how long the amber lasts in seconds (> 0; default: the signal plan's)",
+    },
+    PriorityCar.kind: {
+        "junction": "the id of the junction where the car with priority comes",
+        "route": "a list of edge ids; the first one leads into the junction",
+        "trigger_distance_m": "the learner's distance to the stop line when it is added (> 0)",
+        "arrival_time_s": "seconds until it reaches the junction (> 0)",
+    },
+}
+"""The keys of each kind of set piece (beside `kind`) and what each expects."""
+OPTIONAL = {"lane", "amber_s"}
+
+
+class SetPieceError(ValueError):
+    """A set piece's mapping is not right; `key` names the key at fault."""
+
+    def __init__(self, key: str, expected: str, got: Any = None):
+        super().__init__(f"expected {expected}" + ("" if got is None else f", got {got!r}"))
+        self.key = key
+        self.expected = expected
+        self.got = got
+
+
+def parse_set_piece(mapping: Any) -> SetPiece:
+    """A set piece from its mapping (``{kind: stopped_car, edge: J2_J5, position_m: 90}``).
+
+    Raises:
+        SetPieceError: an unknown kind or key, a missing key, or a value of the wrong kind.
+    """
+    if not isinstance(mapping, Mapping):
+        raise SetPieceError("", "a mapping with 'kind' and its keys", mapping)
+    kind = mapping.get("kind")
+    if kind not in FIELDS:
+        raise SetPieceError("kind", f"one of {', '.join(FIELDS)}", kind)
+    fields = FIELDS[kind]
+    for key in mapping:
+        if key != "kind" and key not in fields:
+            raise SetPieceError(key, f"no such key for {kind} (allowed: {', '.join(fields)})")
+    for key in fields:
+        if key not in mapping and key not in OPTIONAL:
+            raise SetPieceError(key, "this key to be present")
+
+    def number(key: str) -> float:
+        value = mapping[key]
+        if isinstance(value, bool) or not isinstance(value, int | float) or value <= 0:
+            raise SetPieceError(key, fields[key], value)
+        return float(value)
+
+    def text(key: str) -> str:
+        value = mapping[key]
+        if not isinstance(value, str) or not value:
+            raise SetPieceError(key, fields[key], value)
+        return value
+
+    if kind == StoppedCar.kind:
+        lane = mapping.get("lane", 0)
+        if isinstance(lane, bool) or not isinstance(lane, int) or lane < 0:
+            raise SetPieceError("lane", fields["lane"], lane)
+        return StoppedCar(text("edge"), number("position_m"), lane)
+    if kind == AmberOnApproach.kind:
+        amber = number("amber_s") if "amber_s" in mapping else None
+        return AmberOnApproach(text("junction"), number("time_to_line_s"), amber)
+    route = mapping["route"]
+    if not isinstance(route, list) or not route or not all(isinstance(e, str) for e in route):
+        raise SetPieceError("route", fields["route"], route)
+    return PriorityCar(
+        text("junction"), tuple(route), number("trigger_distance_m"), number("arrival_time_s")
+    )
+
+
+def set_piece_document(piece: SetPiece) -> dict[str, Any]:
+    """The mapping `parse_set_piece` reads back into `piece`."""
+    if isinstance(piece, StoppedCar):
+        return {
+            "kind": piece.kind,
+            "edge": piece.edge,
+            "position_m": piece.position,
+            "lane": piece.lane,
+        }
+    if isinstance(piece, AmberOnApproach):
+        document = {"kind": piece.kind, "junction": piece.junction}
+        document["time_to_line_s"] = piece.time_to_line
+        if piece.amber_duration is not None:
+            document["amber_s"] = piece.amber_duration
+        return document
+    return {
+        "kind": piece.kind,
+        "junction": piece.junction,
+        "route": list(piece.route),
+        "trigger_distance_m": piece.trigger_distance,
+        "arrival_time_s": piece.arrival_time,
+    }

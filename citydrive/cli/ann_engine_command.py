@@ -1,0 +1,148 @@
+"""`citydrive ann train|check`: the ANN engine's network ("ann").
+
+  citydrive ann train [--seed N] [--out FILE] [--epochs N] ...
+      retrains the ANN engine's network from a seed and writes its weight file;
+  citydrive ann check [--weights FILE] [--log DIR] [--json] ...
+      the ANN engine against the reference engine: fingerprints, car ranges, acceleration
+      times, and lesson logs replayed through both.
+
+Progress goes to stderr, so `--json` output on stdout stays machine-readable.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import warnings
+from pathlib import Path
+
+from citydrive.cars import load_car, load_cars
+from citydrive.cli.arguments import positive_int
+
+
+def register(actions) -> None:
+    """Add `train` and `check` to the `ann` actions."""
+    from citydrive.ann.surrogate_model import SHIPPED_WEIGHTS
+    from citydrive.ann.surrogate_train import SurrogateSettings
+
+    defaults = SurrogateSettings()
+    train = actions.add_parser(
+        "train", help="retrain the ANN engine's network from a seed and write its weight file"
+    )
+    train.add_argument("--seed", type=int, default=defaults.seed, help="(default 0)")
+    train.add_argument(
+        "--out", type=Path, default=SHIPPED_WEIGHTS, help="weight file (default: the shipped one)"
+    )
+    train.add_argument("--epochs", type=positive_int, default=defaults.epochs)
+    train.add_argument("--samples", type=positive_int, default=defaults.samples)
+    train.add_argument(
+        "--fleet", type=positive_int, default=defaults.fleet_size, help="cars per gearbox"
+    )
+    train.add_argument("--steps", type=positive_int, default=defaults.steps, help="steps per car")
+    train.add_argument(
+        "--leave-out", metavar="CAR", action="append", default=[], help="train without this car"
+    )
+    train.add_argument("--show", type=positive_int, default=25, help="progress every N epochs")
+    train.set_defaults(run=run_train)
+
+    check = actions.add_parser(
+        "check", help="the ANN engine against the reference: acceleration times, lesson replays"
+    )
+    check.add_argument("--weights", type=Path, default=SHIPPED_WEIGHTS)
+    check.add_argument("--car", action="append", help="car name or YAML path (default: all)")
+    check.add_argument("--gearbox", choices=("manual", "automatic", "both"), default="both")
+    check.add_argument(
+        "--log", type=Path, action="append", default=[], help="lesson log (or its directory)"
+    )
+    check.add_argument("--json", action="store_true", help="print JSON for machines")
+    check.set_defaults(run=run_check)
+
+
+def run_train(args: argparse.Namespace) -> int:
+    """Train the surrogate and write its weight file."""
+    from citydrive.ann.surrogate_train import SurrogateSettings, train_surrogate
+
+    cars = [c for c in load_cars() if c.name not in set(args.leave_out)]
+    settings = SurrogateSettings(
+        seed=args.seed,
+        epochs=args.epochs,
+        samples=args.samples,
+        fleet_size=args.fleet,
+        steps=args.steps,
+    )
+
+    def note(text: str) -> None:
+        print(text, file=sys.stderr, flush=True)
+
+    def epochs(epoch: int, train: float, validation: float | None, mu: float) -> None:
+        if epoch % args.show == 0:
+            note(
+                f"epoch {epoch:4d}  train MSE {train:.4e}  validation MSE {validation:.4e}  "
+                f"mu {mu:.0e}"
+            )
+
+    outcome = train_surrogate(cars, settings, note, epochs)
+    outcome.model.save(args.out)
+    print(
+        f"{args.out}: {outcome.model.layer_sizes} trained on {', '.join(c.name for c in cars)} "
+        f"(seed {args.seed}): {outcome.stop_reason} after {outcome.epochs} epochs (best "
+        f"{outcome.best_epoch}); data {outcome.data_seconds:.0f} s, training "
+        f"{outcome.training_seconds:.0f} s"
+    )
+    return 130 if outcome.stop_reason == "interrupted" else 0
+
+
+def run_check(args: argparse.Namespace) -> int:
+    """Compare the ANN engine with the reference; exit 1 if a goal is missed."""
+    from citydrive.ann.surrogate_check import compare_acceleration, compare_replay
+    from citydrive.ann.surrogate_engine import car_range_problems
+    from citydrive.ann.surrogate_model import check_fingerprints, load_model
+    from citydrive.ann.surrogate_report import (
+        ACCELERATION_GOAL,
+        REPLAY_SPEED_GOAL,
+        acceleration_json,
+        acceleration_table,
+        replay_json,
+        replay_table,
+    )
+    from citydrive.lesson.log import read_log
+    from citydrive.physics.params import CarParams
+
+    model = load_model(args.weights, check_fingerprint=False)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        fingerprints = check_fingerprints(model, args.weights)
+        cars = [load_car(name) for name in args.car] if args.car else load_cars()
+        ranges = {c.name: car_range_problems(model, CarParams.from_car(c)) for c in cars}
+        boxes = ("manual", "automatic") if args.gearbox == "both" else (args.gearbox,)
+        accel = [(box, compare_acceleration(c, model, box)) for box in boxes for c in cars]
+        replays = []
+        for path in args.log:
+            record = read_log(path)
+            box = record.header.get("lesson", {}).get("gearbox", "manual")
+            car = load_car(record.header["car"])
+            replays.append((str(path), compare_replay(car, record.ticks, box, model)))
+    missed = any(r.worst > ACCELERATION_GOAL for _, r in accel) or any(
+        r.speed_rms > REPLAY_SPEED_GOAL for _, r in replays
+    )
+    if args.json:
+        report = {
+            "weights": str(args.weights),
+            "info": model.info,
+            "fingerprint_problems": fingerprints,
+            "range_problems": ranges,
+            "acceleration": acceleration_json(accel),
+            "replays": replay_json(replays),
+            "goals_met": not missed,
+        }
+        print(json.dumps(report, indent=2))
+        return 1 if missed else 0
+    print(f"{args.weights}: network {model.layer_sizes}, trained on {model.info.get('cars')}")
+    print("fingerprints: " + ("match" if not fingerprints else "; ".join(fingerprints)))
+    for name, problems in ranges.items():
+        print(f"{name}: " + ("inside the training range" if not problems else "; ".join(problems)))
+    print(acceleration_table(accel))
+    if replays:
+        print(replay_table(replays))
+    return 1 if missed else 0

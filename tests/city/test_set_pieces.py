@@ -1,0 +1,128 @@
+"""Set pieces: how a lesson writes them, what a bad one says, and, on real SUMO, that the
+careful autopilot handles each (waits behind the stopped car, stops for the amber, gives way
+to the car with priority) without a fault."""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import json
+from pathlib import Path
+
+import pytest
+import yaml
+
+from citydrive.cars import load_car
+from citydrive.city import City, CityError
+from citydrive.city.set_pieces import (
+    AmberOnApproach,
+    PriorityCar,
+    SetPieceError,
+    StoppedCar,
+    parse_set_piece,
+    set_piece_document,
+)
+from citydrive.lesson.catalogue import find_lesson, lesson_files
+from citydrive.lesson.log import read_log
+from citydrive.lesson.loop import run_lesson
+from citydrive.lesson.spec import LessonFileError, load_lesson
+
+NET_FILE = Path(__file__).resolve().parents[2] / "networks/artificial-city/artificial-city.net.xml"
+PIECES = [
+    StoppedCar("J2_J5", 100.0, lane=0),
+    AmberOnApproach("J11", time_to_line=3.5, amber_duration=4.0),
+    AmberOnApproach("J10", time_to_line=2.0),
+    PriorityCar("J5", ("J10_J5", "J5_J2"), trigger_distance=30.0, arrival_time=6.5),
+]
+
+
+@pytest.mark.parametrize("piece", PIECES, ids=lambda p: p.kind)
+def test_a_set_piece_reads_back_from_its_document(piece):
+    assert parse_set_piece(set_piece_document(piece)) == piece
+
+
+BAD = [
+    ({"kind": "meteor"}, "kind", "one of stopped_car"),
+    ({"kind": "stopped_car", "edge": "J2_J5"}, "position_m", "present"),
+    ({"kind": "stopped_car", "edge": "J2_J5", "position_m": -3}, "position_m", "> 0"),
+    ({"kind": "stopped_car", "edge": "J2_J5", "position_m": 9, "lane": True}, "lane", "lane"),
+    ({"kind": "amber_on_approach", "junction": "J11", "time_s": 3}, "time_s", "no such key"),
+    (
+        {"kind": "priority_car", "junction": "J5", "route": "J10_J5",
+         "trigger_distance_m": 30, "arrival_time_s": 6},
+        "route",
+        "list of edge ids",
+    ),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("mapping", "key", "expected"), BAD, ids=[b[1] for b in BAD])
+def test_a_bad_set_piece_names_its_key(mapping, key, expected):
+    with pytest.raises(SetPieceError) as caught:
+        parse_set_piece(mapping)
+    assert caught.value.key == key
+    assert expected in str(caught.value)
+
+
+def test_a_lesson_file_with_a_bad_set_piece_names_the_file_and_the_key(tmp_path):
+    document = yaml.safe_load(lesson_files()["first-drive"].read_text())
+    document["network"] = str(NET_FILE)
+    document["set_pieces"] = [{"kind": "stopped_car", "edge": "J2_J5", "position_m": "far"}]
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(document))
+    with pytest.raises(LessonFileError) as caught:
+        load_lesson(path)
+    assert str(path) in str(caught.value)
+    assert "key 'set_pieces[0].position_m'" in str(caught.value)
+
+
+@pytest.mark.parametrize(
+    ("piece", "says"),
+    [
+        (StoppedCar("J2_J99", 10.0), "J2_J99"),
+        (StoppedCar("J2_J5", 5000.0), "beyond edge 'J2_J5'"),
+        (AmberOnApproach("J5", 3.0), "no traffic light"),
+        (PriorityCar("J5", ("J5_J2",), 30.0, 6.0), "does not lead into 'J5'"),
+    ],
+    ids=["no edge", "off the edge", "no signal", "wrong way in"],
+)
+def test_a_set_piece_that_does_not_fit_the_network_fails_at_start(piece, says):
+    city = City(NET_FILE, 1, 0.0, load_car("civic"), ["J4_J1", "J1_J2"], set_pieces=(piece,))
+    with pytest.raises(CityError) as caught, city:
+        city.start()
+    assert f"set piece {piece.kind}" in str(caught.value) and says in str(caught.value)
+    assert not city.running
+
+
+def _careful(tmp_path: Path, spec):
+    run_lesson(spec, tmp_path)
+    violations = json.loads((tmp_path / "violations.json").read_text())["violations"]
+    return violations, read_log(tmp_path).ticks
+
+
+def test_the_careful_autopilot_waits_behind_a_stopped_car(tmp_path):
+    spec = find_lesson("first-drive").with_overrides(duration=130.0, traffic_vph=0.0)
+    spec = dataclasses.replace(spec, set_pieces=(StoppedCar("J2_J5", 100.0),))
+    violations, ticks = _careful(tmp_path, spec)
+    assert violations == []
+    last = ticks[-1]
+    assert last["edge"] == "J2_J5" and last["speed"] < 0.05, "it waits behind the car"
+    assert 2.0 < last["leader_gap"] < 6.0
+
+
+def test_the_careful_autopilot_handles_the_junction_decisions_lesson(tmp_path):
+    spec = find_lesson("junction-decisions")
+    assert [p.kind for p in spec.set_pieces] == ["amber_on_approach", "priority_car"]
+    violations, ticks = _careful(tmp_path, spec)
+    assert violations == []
+    approach = [t for t in ticks if t["edge"] == "J14_J11" and t["stop"]]
+    turns = [
+        b for a, b in itertools.pairwise(approach) if (a["stop"][1], b["stop"][1]) == ("G", "y")
+    ]
+    assert turns, "the signal at J11 turned amber as the car came"
+    onset = turns[-1]
+    assert onset["stop"][0] == pytest.approx(3.5 * onset["speed"], abs=3.0)  # a tick late
+    stood = [t for t in ticks if t["t"] > onset["t"] and t["edge"] == "J14_J11"]
+    assert min(t["speed"] for t in stood) < 0.05, "it stopped for the amber"
+    at_j5 = [t for t in ticks if t["edge"] == "J6_J5" and t["stop"] and t["stop"][0] < 5.0]
+    assert min(t["speed"] for t in at_j5) < 0.05, "it waited for the car with priority"
