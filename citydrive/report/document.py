@@ -159,8 +159,29 @@ def build_document(
         "categories": category_grid(scored, profile),
         "violations": [_violation(n, s, source, trace) for n, s in enumerate(scored, start=1)],
         "advice": advice(scored, categories(profile)),
+        "instructor": instructor_entries(source),
     }
     return document, scored
+
+
+def instructor_entries(source: LessonSource) -> list[dict[str, Any]]:
+    """The instructor's messages to the candidate and notes, in order, with their time [s];
+    those sent after the last tick are in the log's end record."""
+    record = source.record
+    timed = [(tick.get("t", 0.0), tick.get("events", ())) for tick in record.ticks]
+    if record.end is not None:
+        timed.append((record.end.get("t", 0.0), record.end.get("events", ())))
+    return [
+        {
+            "t": float(t),
+            "from": str(event.get("from", "")),
+            "text": str(event.get("text", "")),
+            "note": event["type"] == "note",
+        }
+        for t, events in timed
+        for event in events
+        if event.get("type") in ("message", "note")
+    ]
 
 
 def _violation(number: int, scored: Scored, source: LessonSource, trace: Trace) -> dict[str, Any]:

@@ -45,6 +45,7 @@ def render_report(document: dict[str, Any], figures: Figures, lesson_dir: Path) 
         _grid(document),
         "<h2>For the next lesson</h2>",
         _advice(document),
+        *_instructor(document),
         f"<footer>report schema {document['schema_version']}; lesson "
         f"{document['lesson_id'][:16]}; from {escape(document['log']['file'])} "
         f"({document['log']['ticks']} ticks), faults from "
@@ -173,3 +174,15 @@ def _advice(document: dict[str, Any]) -> str:
         f"<p><b>{escape(entry['category'].capitalize())}.</b> {escape(entry['text'])}</p>"
         for entry in entries
     )
+
+
+def _instructor(document: dict[str, Any]) -> list[str]:
+    entries = document.get("instructor") or []
+    if not entries:
+        return []
+    rows = []
+    for entry in entries:
+        kind = "note" if entry["note"] else "to the candidate"
+        rows.append([f"{entry['t']:.1f}", kind, escape(entry["from"]), escape(entry["text"])])
+    headers = ["t [s]", "kind", "from", "text"]
+    return ["<h2>The instructor's notes and messages</h2>", table(headers, rows)]

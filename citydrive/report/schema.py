@@ -136,7 +136,12 @@ REPORT_SCHEMA: dict[str, Any] = {
                     }
                 ),
             },
-        }
+            "instructor": {
+                "type": "array",
+                "items": _object({"t": _NUMBER, "from": _STRING, "text": _STRING, "note": _BOOL}),
+            },
+        },
+        optional=("instructor",),
     ),
 }
 """The JSON Schema of `report.json`."""
