@@ -14,20 +14,14 @@ import argparse
 import time
 
 import numpy as np
+from bench_engines import DT, batch_run_us, cruise_controls, single_car_us
 
 from citydrive.ann.surrogate_engine import AnnEngine
 from citydrive.cars import load_car, load_cars
-from citydrive.physics import Controls, ControlsBatch, PhysicsEngine, VehicleBatch
+from citydrive.physics import Controls, PhysicsEngine
 from citydrive.physics.acceleration import acceleration_run
 from citydrive.physics.mathops import ArrayMath
 from citydrive.physics.types import KEEP_GEAR
-
-DT = 0.1
-
-
-def cruise_controls(steps: int) -> list[Controls]:
-    """tools/bench_engines.py's pattern: part throttle in second, gentle steering."""
-    return [Controls(throttle=0.6, steer=0.1 * np.sin(i / 20.0)) for i in range(steps)]
 
 
 def acceleration_controls(engine) -> list[Controls]:
@@ -46,20 +40,6 @@ def acceleration_controls(engine) -> list[Controls]:
 
     acceleration_run(Recorder())
     return recorded
-
-
-def single_car_us(engine, controls: list[Controls], repeat: int) -> float:
-    """Best time per step for one car [us]."""
-    best = float("inf")
-    for _ in range(repeat):
-        state = engine.initial_state()
-        if controls[0].gear_request is None:
-            state = engine.step(state, Controls(gear_request=2), DT)
-        start = time.perf_counter()
-        for control in controls:
-            state = engine.step(state, control, DT)
-        best = min(best, (time.perf_counter() - start) / len(controls))
-    return best * 1e6
 
 
 def transient_share(engine: AnnEngine, controls: list[Controls]) -> float:
@@ -82,25 +62,8 @@ def transient_share(engine: AnnEngine, controls: list[Controls]) -> float:
 def batch_per_car_us(engine, size: int, steps: int, repeat: int) -> tuple[float, float]:
     """Best time per step and car in a batch of `size` cars [us], and for the ANN engine
     the share of transient steps in it."""
-    rng = np.random.default_rng(1)
-    base = PhysicsEngine(engine.cars[0]).initial_state()
-    states = VehicleBatch.from_states([base] * size)
-    states.gear[:] = 2
-    states.speed[:] = rng.uniform(0.0, 30.0, size)
-    controls = ControlsBatch(
-        steer=rng.uniform(-0.2, 0.2, size),
-        throttle=rng.uniform(0.0, 1.0, size),
-        brake=np.zeros(size),
-        clutch=np.zeros(size),
-        gear_request=np.full(size, KEEP_GEAR, dtype=np.int64),
-    )
-    best, share = float("inf"), float("nan")
-    for _ in range(repeat):
-        batch = states
-        start = time.perf_counter()
-        for _ in range(steps):
-            batch = engine.step_batch(batch, controls, DT)
-        best = min(best, (time.perf_counter() - start) / steps)
+    best, batch, controls = batch_run_us(engine, size, steps, repeat)
+    share = float("nan")
     if isinstance(engine, AnnEngine):
         from citydrive.ann.surrogate_features import step_start
 
@@ -108,7 +71,7 @@ def batch_per_car_us(engine, size: int, steps: int, repeat: int) -> tuple[float,
             engine.params, batch, controls, controls.gear_request, engine.automatic, DT, ArrayMath
         )
         share = float(np.mean(start.transient))
-    return best * 1e6 / size, share
+    return best, share
 
 
 def network_us(engine: AnnEngine, repeat: int) -> float:

@@ -14,25 +14,33 @@ import numpy as np
 
 from citydrive.cars import load_car, load_cars
 from citydrive.physics import Controls, ControlsBatch, PaperEngine, PhysicsEngine, VehicleBatch
+from citydrive.physics.types import KEEP_GEAR
 
 DT = 0.1
 
 
-def single_car_us(engine, steps: int, repeat: int) -> float:
-    """Best time per step for one car [us]."""
-    controls = [Controls(throttle=0.6, steer=0.1 * np.sin(i / 20.0)) for i in range(steps)]
+def cruise_controls(steps: int) -> list[Controls]:
+    """Part throttle in second gear with gentle steering."""
+    return [Controls(throttle=0.6, steer=0.1 * np.sin(i / 20.0)) for i in range(steps)]
+
+
+def single_car_us(engine, controls: list[Controls], repeat: int) -> float:
+    """Best time per step for one car driven by `controls` [us] (from second gear unless
+    the first control picks a gear)."""
     best = float("inf")
     for _ in range(repeat):
-        state = engine.step(engine.initial_state(), Controls(gear_request=2), DT)
+        state = engine.initial_state()
+        if controls[0].gear_request is None:
+            state = engine.step(state, Controls(gear_request=2), DT)
         start = time.perf_counter()
         for control in controls:
             state = engine.step(state, control, DT)
-        best = min(best, (time.perf_counter() - start) / steps)
+        best = min(best, (time.perf_counter() - start) / len(controls))
     return best * 1e6
 
 
-def batch_per_car_us(engine, size: int, steps: int, repeat: int) -> float:
-    """Best time per step and car in a batch of `size` cars [us]."""
+def mixed_batch(engine, size: int) -> tuple[VehicleBatch, ControlsBatch]:
+    """`size` cars in second gear at random speeds, with random throttle and steering."""
     rng = np.random.default_rng(1)
     base = PhysicsEngine(engine.cars[0]).initial_state()
     states = VehicleBatch.from_states([base] * size)
@@ -43,8 +51,15 @@ def batch_per_car_us(engine, size: int, steps: int, repeat: int) -> float:
         throttle=rng.uniform(0.0, 1.0, size),
         brake=np.zeros(size),
         clutch=np.zeros(size),
-        gear_request=np.full(size, -99, dtype=np.int64),
+        gear_request=np.full(size, KEEP_GEAR, dtype=np.int64),
     )
+    return states, controls
+
+
+def batch_run_us(engine, size: int, steps: int, repeat: int):
+    """Best time per step and car in a `mixed_batch` of `size` cars [us], and the batch
+    after the last run's steps."""
+    states, controls = mixed_batch(engine, size)
     best = float("inf")
     for _ in range(repeat):
         batch = states
@@ -52,7 +67,7 @@ def batch_per_car_us(engine, size: int, steps: int, repeat: int) -> float:
         for _ in range(steps):
             batch = engine.step_batch(batch, controls, DT)
         best = min(best, (time.perf_counter() - start) / steps)
-    return best * 1e6 / size
+    return best * 1e6 / size, batch, controls
 
 
 def main() -> None:
@@ -74,8 +89,8 @@ def main() -> None:
     print(f"| engine | one car [us/step] | batch of {args.batch}, mixed cars [us/car/step] |")
     print("|---|---|---|")
     for name, single, batch in rows:
-        one = single_car_us(single, 2000, args.repeat)
-        many = batch_per_car_us(batch, args.batch, 50, args.repeat)
+        one = single_car_us(single, cruise_controls(2000), args.repeat)
+        many, _, _ = batch_run_us(batch, args.batch, 50, args.repeat)
         print(f"| {name} | {one:.1f} | {many:.2f} |")
 
 

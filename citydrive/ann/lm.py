@@ -115,18 +115,10 @@ def train_levenberg_marquardt(
                         mu = max(mu * s.mu_dec, MU_FLOOR)
                         break
                 mu *= s.mu_inc
-            vperf = None if validation is None else validation.mse(network, weights)
-            best.update(weights, perf, vperf, epoch + 1)
+            vperf = best.look(network, weights, perf, validation, epoch + 1)
     except KeyboardInterrupt:
         stop = StopReason.INTERRUPTED
-    return TrainingResult(
-        weights=best.weights,
-        history=tuple(history),
-        stop_reason=stop,
-        epochs=epoch,
-        seconds=clock.seconds(),
-        best_epoch=best.epoch,
-    )
+    return best.result(history, stop, epoch, clock)
 
 
 def _stop_reason(

@@ -144,18 +144,10 @@ def train_scaled_conjugate_gradient(
                 success = False
             if comparison < 0.25:
                 lam += delta * (1.0 - comparison) / p_squared
-            vperf = None if validation is None else validation.mse(network, weights)
-            best.update(weights, perf, vperf, epoch + 1)
+            vperf = best.look(network, weights, perf, validation, epoch + 1)
     except KeyboardInterrupt:
         stop = StopReason.INTERRUPTED
-    return TrainingResult(
-        weights=best.weights,
-        history=tuple(history),
-        stop_reason=stop,
-        epochs=epoch,
-        seconds=clock.seconds(),
-        best_epoch=best.epoch,
-    )
+    return best.result(history, stop, epoch, clock)
 
 
 def _stop_reason(

@@ -122,6 +122,33 @@ class BestWeights:
             self.epoch = epoch
             self.failures = 0
 
+    def look(
+        self,
+        network: FeedForwardNetwork,
+        weights: np.ndarray,
+        train_error: float,
+        validation: TrainingData | None,
+        epoch: int,
+    ) -> float | None:
+        """`update` with the validation error of `weights` on `validation` (if any); returns
+        that error."""
+        validation_error = None if validation is None else validation.mse(network, weights)
+        self.update(weights, train_error, validation_error, epoch)
+        return validation_error
+
+    def result(
+        self, history: list[EpochRecord], stop: StopReason, epochs: int, clock: RunClock
+    ) -> TrainingResult:
+        """The run's outcome with the best weights kept."""
+        return TrainingResult(
+            weights=self.weights,
+            history=tuple(history),
+            stop_reason=stop,
+            epochs=epochs,
+            seconds=clock.seconds(),
+            best_epoch=self.epoch,
+        )
+
 
 class RunClock:
     """Wall time since construction [s]."""
