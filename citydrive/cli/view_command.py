@@ -28,7 +28,8 @@ def register(commands) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Connect, then draw each new tick until the lesson ends or the window closes."""
+    """Connect, then draw each new tick, and in-between frames while none comes, until the
+    lesson ends or the window closes."""
     from citydrive.server.remote import lesson_info
     from citydrive.server.stream import RemoteFeed
     from citydrive.viewer.listener import ViewerListener
@@ -50,13 +51,21 @@ def run(args: argparse.Namespace) -> int:
     info = lesson_info(hello, client)
     viewer.lesson_started(info)
     frames = 0
+    last_tick = time.perf_counter()
     try:
         while not feed.ended and viewer.control is not None:
-            for tick in feed.take():
+            ticks = feed.take()
+            for tick in ticks:
                 viewer.lesson_tick(tick)
                 frames += 1
                 if args.frames is not None and frames >= args.frames:
                     return _finish(viewer, args.screenshot, feed)
+            if ticks:
+                last_tick = time.perf_counter()
+            elif viewer.frame is not None:
+                viewer.lesson_between(
+                    time.perf_counter() - last_tick
+                )  # a served lesson is real time
             time.sleep(FRAME_TIME)
     except KeyboardInterrupt:
         pass

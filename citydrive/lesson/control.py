@@ -10,7 +10,11 @@ from __future__ import annotations
 import threading
 import time
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
+
+FRAME_TIME = 1.0 / 60.0
+"""Wall time between in-between frames while the pacer waits [s]."""
 
 
 @dataclass(frozen=True)
@@ -94,11 +98,28 @@ class Pacer:
         self._origin = time.perf_counter()
         self._simulated_at_origin = simulated
 
-    def wait_until(self, simulated: float) -> None:
-        """Sleep until simulated time `simulated` [s] is due."""
+    def wait_until(
+        self,
+        simulated: float,
+        between: Callable[[float], None] | None = None,
+        frame_time: float = FRAME_TIME,
+    ) -> None:
+        """Sleep until simulated time `simulated` [s] is due. While it waits, `between` is
+        called every `frame_time` [s] of wall time with the simulated time gone by since the
+        wait began [s] (for in-between frames of a view)."""
         if self.speed is None:
             return
         due = self._origin + (simulated - self._simulated_at_origin) / self.speed
-        ahead = due - time.perf_counter()
-        if ahead > 0:
-            time.sleep(ahead)
+        began = time.perf_counter()
+        next_frame = began + frame_time
+        while True:
+            now = time.perf_counter()
+            if now >= due:
+                return
+            if between is None:
+                time.sleep(due - now)
+                return
+            if now >= next_frame:
+                between((now - began) * self.speed)
+                next_frame = max(next_frame + frame_time, time.perf_counter())
+            time.sleep(max(min(due, next_frame) - time.perf_counter(), 0.0))

@@ -56,3 +56,7 @@ class LessonListener(Protocol):
         ...
 
     def lesson_ended(self, outcome: Any) -> None: ...
+
+    # Optional: a listener may also have `lesson_between(since: float) -> None`, called about
+    # 60 times a second while a paced lesson waits for its next tick, with the simulated
+    # time since the last tick [s] (the view draws in-between frames with it).

@@ -132,6 +132,7 @@ def run_lesson(
     times = RoomTimes()
     clock = time.perf_counter
     pacer = Pacer(speed)
+    between = _between_ticks(listeners)
     t, reason, completed = 0.0, "", False
     state = snapshot = None
     try:
@@ -187,7 +188,7 @@ def run_lesson(
                     break
                 if progress and round(t / STEP) % 100 == 0:
                     progress(_progress_line(t, state, snapshot))
-                pacer.wait_until(t)
+                pacer.wait_until(t, between)
             costs = city.costs
             times.city_move, times.city_step, times.snapshot = (
                 costs.move,
@@ -267,6 +268,20 @@ def _end_of_lesson(
     if t >= limit - 1e-9:
         return f"lesson time of {limit:.0f} s is up", timed
     return "", False
+
+
+def _between_ticks(listeners: Sequence[LessonListener]) -> Callable[[float], None] | None:
+    """What the pacer calls while it waits for the next tick: each listener's
+    `lesson_between(since)` (those that have one), or None when none has."""
+    followers = [listener for listener in listeners if hasattr(listener, "lesson_between")]
+    if not followers:
+        return None
+
+    def between(since: float) -> None:
+        for listener in followers:
+            listener.lesson_between(since)
+
+    return between
 
 
 def _wait_while_paused(

@@ -1,6 +1,7 @@
 """`ViewerListener`: the view as a lesson listener. Each tick it takes pygame's events (for the
 window and for the input sources), updates the HUD's memory, draws the frame and, at a
-violation, saves a picture of it. It reads snapshots only; it never talks to SUMO."""
+violation, saves a picture of it; while a paced lesson waits for its next tick it draws
+in-between frames (about 60 a second). It reads snapshots only; it never talks to SUMO."""
 
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ import pygame
 from citydrive.viewer.camera import DEFAULT_ZOOM
 from citydrive.viewer.frame import ViewFrame
 from citydrive.viewer.hud_state import BannerTracker, MessageTracker
+from citydrive.viewer.motion import frame_ahead
 from citydrive.viewer.next_turn import RouteGuide
 from citydrive.viewer.pictures import PictureTaker
 from citydrive.viewer.scene import SceneRenderer
@@ -61,7 +63,9 @@ class ViewerListener:
         self.control = None
         self.title = ""
         self.frame: ViewFrame | None = None
-        """The last frame drawn."""
+        """The frame of the last tick."""
+        self.frames_between = 0
+        """In-between frames drawn (see `lesson_between`)."""
 
     @property
     def surface(self) -> pygame.Surface:
@@ -110,6 +114,16 @@ class ViewerListener:
             for violation in tick.violations:
                 self.pictures.save(self.surface, tick.t, violation)
         self.present()
+
+    def lesson_between(self, since: float) -> None:
+        """Take the events and draw the last tick carried forward by `since` [s] (a window
+        only: pictures are of ticks)."""
+        self.handle_events()
+        if self.window is None or self.frame is None or self.frame.ended:
+            return
+        self.draw(frame_ahead(self.frame, since))
+        self.present()
+        self.frames_between += 1
 
     def lesson_paused(self, t: float, paused_by: tuple[str, ...]) -> None:
         """Take the events and show the pause screen."""
