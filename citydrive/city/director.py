@@ -38,7 +38,7 @@ class SetPieceDirector:
 
     def __init__(self, pieces: Sequence[SetPiece], geometry: RoadGeometry, call):
         for piece in pieces:
-            _check(piece, geometry)
+            check_set_piece(piece, geometry)
         self.geometry = geometry
         self._call = call
         self._pieces = tuple(pieces)
@@ -159,7 +159,7 @@ def _set_phase(tls: str, phase: int, duration: float | None) -> None:
         ls.trafficlight.setPhaseDuration(tls, duration)
 
 
-def _check(piece: SetPiece, geometry: RoadGeometry) -> None:
+def check_set_piece(piece: SetPiece, geometry: RoadGeometry) -> None:
     """Raise `CityError` unless `piece` fits the network."""
     try:
         _check_on_network(piece, geometry)

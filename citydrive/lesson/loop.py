@@ -13,6 +13,7 @@ import numpy as np
 
 from citydrive.cars import load_car
 from citydrive.city import City, CityError, RoadGeometry
+from citydrive.city.director import check_set_piece
 from citydrive.drivers.autopilot import Autopilot
 from citydrive.drivers.base import ControlSource
 from citydrive.drivers.misbehaviour import parse_knob, wrong_turn_route
@@ -22,7 +23,7 @@ from citydrive.lesson.control import LessonControl, Pacer
 from citydrive.lesson.listeners import LessonInfo, LessonListener, TickReport
 from citydrive.lesson.log import LessonLog
 from citydrive.lesson.records import message_events, tick_record, write_json
-from citydrive.lesson.spec import LessonSpec
+from citydrive.lesson.spec import LessonFileError, LessonSpec
 from citydrive.physics.registry import make_engine
 from citydrive.rules import LessonFacts, RuleBook, judge, load_profile
 
@@ -106,6 +107,7 @@ def run_lesson(
     engine = make_engine(spec.engine, car, gearbox=spec.gearbox)
     geometry = RoadGeometry.load(spec.network)
     route = resolve_route(spec, geometry)
+    _check_set_pieces(spec, geometry)
     path = RoutePath(geometry, route)
     along_route = RouteProgress(path, car.cg_to_rear_axle)
     if driver is None:
@@ -268,6 +270,19 @@ def _end_of_lesson(
     if t >= limit - 1e-9:
         return f"lesson time of {limit:.0f} s is up", timed
     return "", False
+
+
+def _check_set_pieces(spec: LessonSpec, geometry: RoadGeometry) -> None:
+    """Raise `LessonFileError` naming the set piece that does not fit the network."""
+    for index, piece in enumerate(spec.set_pieces):
+        try:
+            check_set_piece(piece, geometry)
+        except CityError as error:
+            raise LessonFileError(
+                spec.source or spec.network,
+                f"set_pieces[{index}]",
+                f"a set piece that fits the network ({error})",
+            ) from None
 
 
 def _between_ticks(listeners: Sequence[LessonListener]) -> Callable[[float], None] | None:

@@ -22,6 +22,7 @@ from citydrive.city.set_pieces import (
     parse_set_piece,
     set_piece_document,
 )
+from citydrive.cli.main import main
 from citydrive.lesson.catalogue import find_lesson, lesson_files
 from citydrive.lesson.log import read_log
 from citydrive.lesson.loop import run_lesson
@@ -126,3 +127,16 @@ def test_the_careful_autopilot_handles_the_junction_decisions_lesson(tmp_path):
     assert min(t["speed"] for t in stood) < 0.05, "it stopped for the amber"
     at_j5 = [t for t in ticks if t["edge"] == "J6_J5" and t["stop"] and t["stop"][0] < 5.0]
     assert min(t["speed"] for t in at_j5) < 0.05, "it waited for the car with priority"
+
+
+def test_a_lesson_whose_set_piece_misses_the_network_is_refused_before_it_starts(tmp_path, capsys):
+    document = yaml.safe_load(lesson_files()["first-drive"].read_text())
+    document["network"] = str(NET_FILE)
+    document["set_pieces"] = [{"kind": "amber_on_approach", "junction": "J4", "time_to_line_s": 3}]
+    path = tmp_path / "no-signal.yaml"
+    path.write_text(yaml.safe_dump(document))
+    out = tmp_path / "out"
+    assert main(["lesson", "run", str(path), "--headless", "--no-history", "--out", str(out)]) == 2
+    said = capsys.readouterr().err
+    assert str(path) in said and "key 'set_pieces[0]'" in said and "no traffic light" in said
+    assert not (out / "lesson.jsonl").exists(), "no log is started for a lesson that cannot run"
