@@ -14,8 +14,8 @@ from collections import Counter
 from pathlib import Path
 
 from citydrive.lesson.catalogue import find_lesson, lesson_files
+from citydrive.lesson.demonstrations import DEMONSTRATIONS
 from citydrive.lesson.loop import run_lesson
-from citydrive.rules.demonstrations import DEMONSTRATIONS
 from citydrive.rules.registry import RULE_CLASSES
 
 

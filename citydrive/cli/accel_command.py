@@ -6,8 +6,8 @@ import argparse
 import json
 
 from citydrive.cars import load_car
+from citydrive.lesson.engines import ENGINE_NAMES, make_engine
 from citydrive.physics.acceleration import TARGET_SPEEDS_KMH, acceleration_run
-from citydrive.physics.registry import ENGINE_NAMES, make_engine
 
 
 def register(commands) -> None:

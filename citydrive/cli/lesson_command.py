@@ -11,9 +11,9 @@ from pathlib import Path
 from citydrive.cli.interactive import NoDisplayError, run_interactive_lesson
 from citydrive.cli.server_commands import add_serve_arguments, lesson_speed, start_serving
 from citydrive.lesson.catalogue import find_lesson, lesson_files
+from citydrive.lesson.engines import ENGINE_NAMES
 from citydrive.lesson.loop import LessonOutcome, run_lesson
 from citydrive.lesson.spec import MISBEHAVIOURS, LessonSpec, load_lesson
-from citydrive.physics.registry import ENGINE_NAMES
 from citydrive.report import ReportListener, default_db_path
 
 

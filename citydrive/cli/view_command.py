@@ -73,9 +73,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _finish(viewer, screenshot: Path | None, feed) -> int:
-    import pygame
-
     if screenshot is not None and viewer.frame is not None:
-        pygame.image.save(viewer.surface, str(screenshot))
+        viewer.save_screenshot(screenshot)
     feed.close()
     return 0

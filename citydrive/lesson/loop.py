@@ -20,11 +20,11 @@ from citydrive.drivers.misbehaviour import parse_knob, wrong_turn_route
 from citydrive.drivers.route_path import RoutePath, RouteProgress
 from citydrive.drivers.script import ScriptSource
 from citydrive.lesson.control import LessonControl, Pacer
+from citydrive.lesson.engines import make_engine
 from citydrive.lesson.listeners import LessonInfo, LessonListener, TickReport
 from citydrive.lesson.log import LessonLog
 from citydrive.lesson.records import message_events, tick_record, write_json
 from citydrive.lesson.spec import LessonFileError, LessonSpec
-from citydrive.physics.registry import make_engine
 from citydrive.rules import LessonFacts, RuleBook, judge, load_profile
 
 STEP = 0.1

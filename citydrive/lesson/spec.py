@@ -19,7 +19,7 @@ from citydrive.city.set_pieces import (
 )
 from citydrive.drivers.misbehaviour import KNOBS, parse_knob
 from citydrive.files import FileValueError, read_yaml
-from citydrive.physics.registry import ENGINE_NAMES
+from citydrive.lesson.engines import ENGINE_NAMES
 
 GEARBOXES = ("manual", "automatic")
 PROFILES = ("uk", "tr")

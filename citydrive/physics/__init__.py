@@ -2,7 +2,6 @@
 
 from citydrive.physics.paper import PaperEngine
 from citydrive.physics.reference import PhysicsEngine
-from citydrive.physics.registry import ENGINE_NAMES, make_engine
 from citydrive.physics.types import (
     Controls,
     ControlsBatch,
@@ -12,7 +11,6 @@ from citydrive.physics.types import (
 )
 
 __all__ = [
-    "ENGINE_NAMES",
     "Controls",
     "ControlsBatch",
     "Engine",
@@ -20,5 +18,4 @@ __all__ = [
     "PhysicsEngine",
     "VehicleBatch",
     "VehicleState",
-    "make_engine",
 ]

@@ -146,6 +146,10 @@ class ViewerListener:
         """Draw `frame` onto the surface."""
         self.renderer.draw(self.surface, frame, self.camera)
 
+    def save_screenshot(self, path: Path) -> None:
+        """Save what the surface shows now as an image (PNG by the file name)."""
+        pygame.image.save(self.surface, str(path))
+
     def present(self) -> None:
         """Show the surface in the window, if there is one."""
         if self.window is not None:

@@ -15,7 +15,8 @@ from citydrive.ann.surrogate_check import compare_acceleration
 from citydrive.ann.surrogate_engine import AnnEngine
 from citydrive.cars import load_car, load_cars
 from citydrive.cli.main import main
-from citydrive.physics import Controls, ControlsBatch, VehicleBatch, VehicleState, make_engine
+from citydrive.lesson.engines import make_engine
+from citydrive.physics import Controls, ControlsBatch, VehicleBatch, VehicleState
 from citydrive.physics.types import KEEP_GEAR
 
 CARS = load_cars()

@@ -8,9 +8,9 @@ from pathlib import Path
 
 import pytest
 
+from citydrive.lesson.demonstrations import DEMONSTRATIONS
 from citydrive.lesson.log import read_log
 from citydrive.lesson.loop import run_lesson
-from citydrive.rules.demonstrations import DEMONSTRATIONS
 
 KMH = 1 / 3.6
 

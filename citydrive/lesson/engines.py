@@ -1,7 +1,9 @@
-"""Engines by name, as the command line and lesson files name them."""
+"""Engines by name, as the command line and lesson files name them: the reference and the
+paper's (`physics`) and the ANN engine (`ann`)."""
 
 from __future__ import annotations
 
+from citydrive.ann.surrogate_engine import AnnEngine
 from citydrive.cars.spec import CarSpec
 from citydrive.physics.paper import PaperEngine
 from citydrive.physics.reference import Gearbox, PhysicsEngine
@@ -22,7 +24,5 @@ def make_engine(name: str, car: CarSpec, gearbox: Gearbox = "manual") -> Engine:
     if name == "paper":
         return PaperEngine(car)
     if name == "ann":
-        from citydrive.ann.surrogate_engine import AnnEngine  # late: citydrive.ann imports physics
-
         return AnnEngine(car, gearbox=gearbox)
     raise ValueError(f"engine: expected one of {', '.join(ENGINE_NAMES)}, got {name!r}")

@@ -1,0 +1,53 @@
+"""The rooms of the architecture keep to their imports: only `city` imports libsumo, only the
+view and the wheel and keyboard sources import pygame, and the lower rooms never reach up
+(physics and the rules stay plain, so they can be tested and reused without SUMO or a screen)."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[1] / "citydrive"
+ROOMS_BELOW = {
+    "cars": {"files", "resources"},
+    "physics": {"cars"},
+    "ann": {"cars", "physics", "resources"},
+    "rules": {"physics", "files", "resources"},
+    "city": {"cars", "physics", "resources"},
+}
+"""What each lower room may import from the rest of citydrive (besides itself)."""
+PYGAME_ALLOWED = ("viewer/", "drivers/joystick.py", "drivers/keyboard.py")
+
+
+def _imports(path: Path) -> set[str]:
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            names.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            names.add(node.module)
+    return names
+
+
+MODULES = sorted(PACKAGE.rglob("*.py"))
+
+
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(PACKAGE)))
+def test_each_module_keeps_to_its_room(path):
+    relative = path.relative_to(PACKAGE).as_posix()
+    room = relative.split("/")[0].removesuffix(".py")
+    imported = _imports(path)
+    tops = {name.split(".")[0] for name in imported}
+    if "libsumo" in tops or "traci" in tops:
+        assert room == "city", f"{relative} imports libsumo outside the city"
+    if "pygame" in tops:
+        assert relative.startswith(PYGAME_ALLOWED), f"{relative} imports pygame"
+    if room in ROOMS_BELOW:
+        reached = {
+            name.split(".")[1]
+            for name in imported
+            if name.startswith("citydrive.") and name.split(".")[1] != room
+        }
+        assert reached <= ROOMS_BELOW[room], f"{relative} reaches {reached - ROOMS_BELOW[room]}"
