@@ -226,6 +226,17 @@ class City:
         costs.snapshot += done - stepped
         return snapshot
 
+    def add_set_piece(self, piece: SetPiece) -> str:
+        """Add a set piece while the lesson runs (an instructor's drill); returns the SUMO id
+        of the car it puts in.
+
+        Raises:
+            CityError: the city is not running, or the piece does not fit the network.
+        """
+        if self._director is None or not self.running:
+            raise CityError("the city is not running; call start() first")
+        return self._director.add(piece)
+
     @property
     def time(self) -> float:
         """Lesson time [s]: SUMO's time less the warm-up."""

@@ -13,12 +13,16 @@ from typing import Any
 from citydrive.city._libsumo import libsumo as ls
 from citydrive.city.errors import CityError
 from citydrive.city.geometry import RoadGeometry
-from citydrive.city.set_pieces import AmberOnApproach, PriorityCar, SetPiece, StoppedCar
+from citydrive.city.set_pieces import (
+    HOLD_DISTANCE,
+    AmberOnApproach,
+    PriorityCar,
+    SetPiece,
+    StoppedCar,
+)
 
 HELD_FOR = 1.0e6
 """How long a held phase lasts unless the set piece ends it [s]."""
-HOLD_DISTANCE = 150.0
-"""An amber set piece holds its signal green for the learner from this far off [m]."""
 HAZARD_LIGHTS = 4
 """SUMO's signal bit of the hazard lights (VEH_SIGNAL_BLINKER_EMERGENCY)."""
 
@@ -41,10 +45,22 @@ class SetPieceDirector:
             check_set_piece(piece, geometry)
         self.geometry = geometry
         self._call = call
-        self._pieces = tuple(pieces)
+        self._pieces = list(pieces)
         self._state = ["waiting"] * len(self._pieces)
         """Per piece: waiting, held (an amber piece holding green) or done."""
         self._green_phase: dict[int, int] = {}
+
+    def add(self, piece: SetPiece) -> str:
+        """Add a set piece to the running lesson (a standing car enters with the next step;
+        the others wait for their trigger); returns the id of the car it puts in."""
+        check_set_piece(piece, self.geometry)
+        self._pieces.append(piece)
+        self._state.append("waiting")
+        index = len(self._pieces) - 1
+        if isinstance(piece, StoppedCar):
+            self._add_stopped_car(index, piece)
+            self._state[index] = "done"
+        return self.vehicle_id(index)
 
     def vehicle_id(self, index: int) -> str:
         """The SUMO id of the car set piece `index` puts in."""
@@ -91,6 +107,7 @@ class SetPieceDirector:
                 departSpeed="0",
             )
             ls.vehicle.setSpeed(vid, 0.0)
+            ls.vehicle.setLaneChangeMode(vid, 0)  # standing, it would still move to keep right
             ls.vehicle.setSignals(vid, HAZARD_LIGHTS)
 
         self._call(f"adding the stopped car of set piece {index}", add)

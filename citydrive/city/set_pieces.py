@@ -12,6 +12,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
+HOLD_DISTANCE = 150.0
+"""An amber set piece holds its signal green for the learner from this far off [m]."""
+
 
 @dataclass(frozen=True)
 class StoppedCar:
@@ -29,7 +32,7 @@ class StoppedCar:
 @dataclass(frozen=True)
 class AmberOnApproach:
     """The signal at `junction` shows green to the learner as the car comes up (from
-    `director.HOLD_DISTANCE`) and turns amber when the car is `time_to_line` seconds from the stop
+    `HOLD_DISTANCE`) and turns amber when the car is `time_to_line` seconds from the stop
     line at its speed (for `amber_duration`, if given); then the signal plan runs on."""
 
     junction: str
@@ -160,3 +163,22 @@ def set_piece_document(piece: SetPiece) -> dict[str, Any]:
         "trigger_distance_m": piece.trigger_distance,
         "arrival_time_s": piece.arrival_time,
     }
+
+
+def describe_set_piece(piece: SetPiece) -> str:
+    """One line saying what `piece` does, for the instructor."""
+    if isinstance(piece, StoppedCar):
+        return (
+            f"a broken-down car on {piece.edge}, lane {piece.lane}, {piece.position:.0f} m from "
+            "its start"
+        )
+    if isinstance(piece, AmberOnApproach):
+        amber = "" if piece.amber_duration is None else f" for {piece.amber_duration:g} s"
+        return (
+            f"the light at {piece.junction} turns amber{amber} when the car is "
+            f"{piece.time_to_line:g} s from its line"
+        )
+    return (
+        f"a car with priority along {' '.join(piece.route)} reaches {piece.junction} "
+        f"{piece.arrival_time:g} s after the car is {piece.trigger_distance:g} m from the line"
+    )

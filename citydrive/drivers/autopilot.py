@@ -312,8 +312,10 @@ def _following_speed(v: float, leader: Any, time_gap: float, standstill_gap: flo
     spare = leader.gap - standstill_gap
     if spare <= 0.0:
         return 0.0
+    # braking room counted from where the pedals' lag will have carried the car
+    room = max(spare - v * PREVIEW_TIME, 0.0)
     return max(
-        0.0, min(spare / time_gap, math.sqrt(leader.speed**2 + 2 * COMFORT_DECELERATION * spare))
+        0.0, min(spare / time_gap, math.sqrt(leader.speed**2 + 2 * COMFORT_DECELERATION * room))
     )
 
 

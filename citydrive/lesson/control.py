@@ -1,5 +1,5 @@
 """`LessonControl`: what others may ask of a running lesson (pause, resume, end, a message to
-the candidate), and `Pacer`, which holds the loop to real time or a multiple of it.
+the candidate, a drill), and `Pacer`, which holds the loop to real time or a multiple of it.
 
 The loop reads the control once a tick; a server thread, the view or an input device may
 write it. Nothing here steps the simulation.
@@ -27,6 +27,14 @@ class InstructorMessage:
     """True for an instructor's note: logged, not shown to the candidate."""
 
 
+@dataclass(frozen=True)
+class DrillRequest:
+    """An instructor's request for a drill (`lesson.drills.DRILLS`) at the next tick."""
+
+    kind: str
+    source: str = "instructor"
+
+
 class LessonControl:
     """Thread-safe requests to a running lesson."""
 
@@ -35,6 +43,7 @@ class LessonControl:
         self._paused_by: set[str] = set()
         self._end_reason: str | None = None
         self._messages: deque[InstructorMessage] = deque()
+        self._drills: deque[DrillRequest] = deque()
 
     def pause(self, who: str = "user") -> None:
         """Hold the lesson until every party that paused it resumes."""
@@ -73,6 +82,18 @@ class LessonControl:
         """Queue a message for the next tick."""
         with self._lock:
             self._messages.append(message)
+
+    def request_drill(self, request: DrillRequest) -> None:
+        """Queue a drill for the next tick."""
+        with self._lock:
+            self._drills.append(request)
+
+    def take_drills(self) -> list[DrillRequest]:
+        """The drills requested since the last call."""
+        with self._lock:
+            taken = list(self._drills)
+            self._drills.clear()
+            return taken
 
     def take_messages(self) -> list[InstructorMessage]:
         """The messages queued since the last call."""

@@ -14,12 +14,14 @@ import numpy as np
 from citydrive.cars import load_car
 from citydrive.city import City, CityError, RoadGeometry
 from citydrive.city.director import check_set_piece
+from citydrive.city.set_pieces import describe_set_piece, set_piece_document
 from citydrive.drivers.autopilot import Autopilot
 from citydrive.drivers.base import ControlSource
 from citydrive.drivers.misbehaviour import parse_knob, wrong_turn_route
 from citydrive.drivers.route_path import RoutePath, RouteProgress
 from citydrive.drivers.script import ScriptSource
-from citydrive.lesson.control import LessonControl, Pacer
+from citydrive.lesson.control import DrillRequest, InstructorMessage, LessonControl, Pacer
+from citydrive.lesson.drills import DRILL_SOURCE, DrillUnavailable, plan_drill
 from citydrive.lesson.engines import make_engine
 from citydrive.lesson.listeners import LessonInfo, LessonListener, TickReport
 from citydrive.lesson.log import LessonLog
@@ -158,6 +160,7 @@ def run_lesson(
                 if control.end_reason is not None:
                     reason = control.end_reason
                     break
+                drilled = _place_drills(control.take_drills(), city, snapshot, geometry, route)
                 began = clock()
                 controls = driver.next_controls(t, state, snapshot)
                 driven = clock()
@@ -170,8 +173,10 @@ def run_lesson(
                 warnings = tuple(book.check(snapshot, controls))
                 new = tuple(book.violations[decided:])
                 ruled = clock()
-                messages = tuple(control.take_messages())
-                record = tick_record(t, state, controls, snapshot, warnings, new, messages)
+                messages = tuple(note for note, _ in drilled) + tuple(control.take_messages())
+                record = tick_record(
+                    t, state, controls, snapshot, warnings, new, messages, [e for _, e in drilled]
+                )
                 log.tick(record)
                 logged = clock()
                 report = TickReport(t, state, controls, snapshot, warnings, new, messages, record)
@@ -270,6 +275,27 @@ def _end_of_lesson(
     if t >= limit - 1e-9:
         return f"lesson time of {limit:.0f} s is up", timed
     return "", False
+
+
+def _place_drills(
+    requests: Sequence[DrillRequest], city: City, snapshot, geometry: RoadGeometry, route
+) -> list[tuple[InstructorMessage, dict]]:
+    """Place the drills asked for; for each, a note for the instructor (what was placed, or
+    why not) and its log event."""
+    placed = []
+    for request in requests:
+        event: dict = {"type": "drill", "kind": request.kind, "from": request.source}
+        try:
+            piece = plan_drill(request.kind, snapshot, geometry, route)
+            vehicle = city.add_set_piece(piece)
+        except (DrillUnavailable, CityError) as why:
+            event.update(placed=False, why=str(why))
+            text = f"drill {request.kind} not placed: {why}"
+        else:
+            event.update(placed=True, set_piece=set_piece_document(piece), vehicle=vehicle)
+            text = f"drill {request.kind}: {describe_set_piece(piece)}"
+        placed.append((InstructorMessage(text, source=DRILL_SOURCE, note=True), event))
+    return placed
 
 
 def _check_set_pieces(spec: LessonSpec, geometry: RoadGeometry) -> None:

@@ -8,9 +8,10 @@ from typing import Any
 
 
 def tick_record(
-    t: float, state, controls, snapshot, warnings, violations, messages
+    t: float, state, controls, snapshot, warnings, violations, messages, drills=()
 ) -> dict[str, Any]:
-    """One tick as the log keeps it: pose, motion, controls, road, and what happened."""
+    """One tick as the log keeps it: pose, motion, controls, road, and what happened
+    (`drills`: the events of the instructor's drills placed this tick)."""
     events = snapshot_events(snapshot)
     events += [
         {"type": "warning", "rule": w.rule, "severity": w.severity, "message": w.message}
@@ -18,6 +19,7 @@ def tick_record(
     ]
     events += [{"type": "violation", **v.to_dict()} for v in violations]
     events += message_events(messages)
+    events += list(drills)
     stop = snapshot.next_stop
     return {
         "t": t,

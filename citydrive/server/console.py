@@ -4,7 +4,8 @@ so it works in any terminal and in tmux.
 It prints a status line once every `every` seconds of lesson time (speed, limit, gear,
 rpm, road), every warning, violation and message as it comes, and what the server says.
 A typed line goes to the candidate; ``/pause``, ``/resume``, ``/end``, ``/note TEXT``,
-``/help`` and ``/quit`` are commands. The rendering functions are pure.
+``/amber`` and ``/breakdown`` (drills), ``/help`` and ``/quit`` are commands. The
+rendering functions are pure.
 """
 
 from __future__ import annotations
@@ -14,11 +15,14 @@ import threading
 from dataclasses import dataclass
 from typing import Any, TextIO
 
+from citydrive.lesson.drills import DRILLS
 from citydrive.server.protocol import KMH_PER_MS
 
 HELP = (
     "type a line and press Enter to send it to the candidate; "
-    "/note TEXT (log only), /pause, /resume, /end (end the lesson), /quit, /help"
+    "/note TEXT (log only), /pause, /resume, /end (end the lesson), "
+    "/amber (the next light turns amber 3 s before you reach it), "
+    "/breakdown (a broken-down car ahead on a two-lane road), /quit, /help"
 )
 
 
@@ -29,6 +33,8 @@ class ConsoleInput:
     cmd: str | None = None
     text: str | None = None
     local: str | None = None
+    kind: str | None = None
+    """The drill of a drill command."""
 
 
 def parse_input(line: str) -> ConsoleInput | None:
@@ -42,6 +48,8 @@ def parse_input(line: str) -> ConsoleInput | None:
     word = word.lower()
     if word in ("pause", "resume", "end"):
         return ConsoleInput(word)
+    if word in DRILLS:
+        return ConsoleInput("drill", kind=word)
     if word in ("note", "msg", "message") and rest.strip():
         return ConsoleInput("note" if word == "note" else "message", rest.strip())
     if word in ("quit", "exit", "q"):
@@ -164,6 +172,6 @@ def _read_input(client: Any, stdin: TextIO, stdout: TextIO, quit_asked: threadin
             print(unknown + HELP, file=stdout, flush=True)
             continue
         try:
-            client.command(asked.cmd, asked.text)
+            client.command(asked.cmd, asked.text, asked.kind)
         except (OSError, ValueError) as error:
             print(f"not sent: {error}", file=stdout, flush=True)

@@ -8,7 +8,7 @@ from __future__ import annotations
 import hmac
 from typing import Any
 
-from citydrive.lesson.control import InstructorMessage
+from citydrive.lesson.control import DrillRequest, InstructorMessage
 from citydrive.server.protocol import (
     JSON,
     PAPER,
@@ -151,6 +151,8 @@ class Hub:
             session.holds_pause = False
         elif cmd == "end":
             control.end(f"ended by {who}")
+        elif cmd == "drill":
+            control.request_drill(DrillRequest(command.kind or "", source=who))
         self.commands += 1
         return ack_message(cmd, self.last_t)
 

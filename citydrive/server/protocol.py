@@ -18,14 +18,17 @@ import unicodedata
 from dataclasses import dataclass
 from typing import Any
 
+from citydrive.lesson.drills import DRILLS
+
 VERSION = 1
 """Version of the JSON stream; every JSON line carries it as ``"v"``."""
 MAX_LINE = 4096
 """Longest line a client may send, without its newline [bytes]."""
 PAPER, JSON = "paper", "json"
 FORMATS = (PAPER, JSON)
-COMMANDS = ("pause", "resume", "end", "note", "message")
-"""What a client may ask with ``{"cmd": ...}``; note and message need a ``"text"``."""
+COMMANDS = ("pause", "resume", "end", "note", "message", "drill")
+"""What a client may ask with ``{"cmd": ...}``; note and message need a ``"text"``, drill a
+``"kind"`` (one of `DRILLS`)."""
 
 PAPER_DECIMALS = {"speed": 2, "rpm": 0, "y": 2, "x": 2}
 """Fixed decimals of each field of a paper line."""
@@ -39,10 +42,12 @@ class LineError(ValueError):
 
 @dataclass(frozen=True)
 class ClientCommand:
-    """What one client line asks: a message, a note, pause, resume or end."""
+    """What one client line asks: a message, a note, pause, resume, end or a drill."""
 
     cmd: str
     text: str | None = None
+    kind: str | None = None
+    """The drill asked for (`DRILLS`)."""
 
 
 @dataclass(frozen=True)
@@ -248,7 +253,7 @@ def parse_client_line(raw: bytes) -> ClientCommand | None:
     except (ValueError, RecursionError):  # not JSON, or nested too deep
         raise LineError("not a JSON object") from None
     if not isinstance(document, dict) or "cmd" not in document:
-        raise LineError('expected a command: {"cmd": "pause|resume|end|note|message", ...}')
+        raise LineError('expected a command: {"cmd": "pause|resume|end|note|message|drill", ...}')
     cmd = document["cmd"]
     if cmd not in COMMANDS:
         raise LineError(f"unknown command {cmd!r}; expected one of {', '.join(COMMANDS)}")
@@ -259,6 +264,11 @@ def parse_client_line(raw: bytes) -> ClientCommand | None:
         if any(unicodedata.category(c) == "Cc" and c != "\t" for c in body):
             raise LineError("control characters in a text")
         return ClientCommand(cmd, body.strip())
+    if cmd == "drill":
+        kind = document.get("kind")
+        if kind not in DRILLS:
+            raise LineError(f'"drill" needs a "kind": one of {", ".join(DRILLS)}')
+        return ClientCommand(cmd, kind=kind)
     return ClientCommand(cmd)
 
 

@@ -169,11 +169,18 @@ class StreamClient:
         """End the lesson at its next tick."""
         self.command("end")
 
-    def command(self, cmd: str, text: str | None = None) -> None:
-        """Send ``{"cmd": cmd[, "text": text]}``; the server answers with an ack or error."""
+    def drill(self, kind: str) -> None:
+        """Ask for a drill (`citydrive.lesson.drills.DRILLS`) at the next tick."""
+        self.command("drill", kind=kind)
+
+    def command(self, cmd: str, text: str | None = None, kind: str | None = None) -> None:
+        """Send ``{"cmd": cmd[, "text": text][, "kind": kind]}``; the server answers with an
+        ack or error."""
         document: dict[str, Any] = {"cmd": cmd}
         if text is not None:
             document["text"] = text
+        if kind is not None:
+            document["kind"] = kind
         self._send_line(json.dumps(document))
 
     def _send_line(self, line: str) -> None:

@@ -1,0 +1,84 @@
+"""Drills an instructor asks for while the lesson runs: the next signal turns amber as the
+learner comes up to it, or a car has broken down ahead. `plan_drill` turns the request into
+a set piece placed from where the learner is now; the loop hands it to the city."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from citydrive.city.set_pieces import HOLD_DISTANCE, AmberOnApproach, SetPiece, StoppedCar
+
+DRILLS = {
+    "amber": "the next traffic light turns amber when the car is 3 s from its line",
+    "breakdown": "a broken-down car stands in the learner's lane about 80 m ahead "
+    "(roads with two lanes in the learner's direction only, so it can be passed)",
+}
+"""The drills and what each does."""
+DRILL_SOURCE = "citydrive"
+"""Who the notes about placed drills come from."""
+AMBER_TIME_TO_LINE = 3.0
+"""The amber drill's light turns amber this long before the car reaches the line [s]."""
+AMBER_RANGE = 250.0
+"""The amber drill needs a traffic light this close along the route [m]."""
+BREAKDOWN_AHEAD = 80.0
+"""How far ahead of the learner's front the broken-down car stands [m]."""
+BREAKDOWN_EDGE_MARGIN = 15.0
+"""The broken-down car keeps this far from either end of its edge [m]."""
+
+
+class DrillUnavailable(ValueError):
+    """The drill cannot be placed where the learner is now; the message says why."""
+
+
+def plan_drill(kind: str, snapshot: Any, geometry: Any, route: Sequence[str]) -> SetPiece:
+    """The set piece of drill `kind` for the learner as `snapshot` shows it.
+
+    Raises:
+        DrillUnavailable: an unknown drill, or none fits here (the message says why).
+    """
+    if kind not in DRILLS:
+        raise DrillUnavailable(f"unknown drill {kind!r}; expected one of {', '.join(DRILLS)}")
+    if snapshot is None:
+        raise DrillUnavailable("the lesson has not started yet")
+    if kind == "amber":
+        return _amber(snapshot)
+    return _breakdown(snapshot, geometry, route)
+
+
+def _amber(snapshot: Any) -> AmberOnApproach:
+    signal = snapshot.next_signal
+    if signal is None or signal.distance > AMBER_RANGE:
+        raise DrillUnavailable(f"no traffic light within {AMBER_RANGE:.0f} m on the route")
+    if signal.distance <= HOLD_DISTANCE and signal.state not in ("G", "g"):
+        raise DrillUnavailable(f"the light at {signal.tls_id} ahead is not green")
+    return AmberOnApproach(signal.tls_id, AMBER_TIME_TO_LINE)
+
+
+def _breakdown(snapshot: Any, geometry: Any, route: Sequence[str]) -> StoppedCar:
+    edge, lane_pos = snapshot.edge_id, snapshot.lane_pos
+    if edge is None or lane_pos is None:
+        raise DrillUnavailable("the car is off the road")
+    if snapshot.in_junction:
+        raise DrillUnavailable("the car is in a junction: ask again once it is through")
+    if edge not in route:
+        raise DrillUnavailable("the car is off the lesson route")
+    lanes = geometry.edge_lanes(edge)
+    position = lane_pos + BREAKDOWN_AHEAD
+    if len(lanes) >= 2 and position <= geometry.edge_length(edge) - BREAKDOWN_EDGE_MARGIN:
+        return StoppedCar(edge, round(position, 2), lanes.index(snapshot.lane_id))
+    ahead = route[route.index(edge) + 1 :]
+    remaining = geometry.edge_length(edge) - lane_pos
+    for following in ahead[:2]:
+        length = geometry.edge_length(following)
+        if len(geometry.edge_lanes(following)) >= 2 and length > 2 * BREAKDOWN_EDGE_MARGIN:
+            position = min(
+                max(BREAKDOWN_AHEAD - remaining, BREAKDOWN_EDGE_MARGIN),
+                length - BREAKDOWN_EDGE_MARGIN,
+            )
+            return StoppedCar(following, round(position, 2), 0)
+        remaining += length
+    raise DrillUnavailable(
+        "no road with two lanes in the learner's direction just ahead: a broken-down car "
+        "would block the road"
+    )

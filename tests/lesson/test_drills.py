@@ -1,0 +1,157 @@
+"""Drills an instructor asks for during a lesson: where `plan_drill` puts them (real network,
+hand-made snapshots), and on real SUMO a lesson that gets a refused breakdown, an amber at
+J11 and a broken-down car on Centre Avenue, all three in its log, driven without a fault."""
+
+from __future__ import annotations
+
+import itertools
+import json
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+
+from citydrive.city import RoadGeometry
+from citydrive.city.set_pieces import AmberOnApproach, StoppedCar
+from citydrive.lesson.catalogue import find_lesson
+from citydrive.lesson.control import DrillRequest, LessonControl
+from citydrive.lesson.drills import (
+    AMBER_TIME_TO_LINE,
+    BREAKDOWN_AHEAD,
+    DrillUnavailable,
+    plan_drill,
+)
+from citydrive.lesson.log import read_log
+from citydrive.lesson.loop import run_lesson
+from citydrive.server.console import parse_input
+from citydrive.server.protocol import LineError, parse_client_line
+
+NET_FILE = Path(__file__).resolve().parents[2] / "networks/artificial-city/artificial-city.net.xml"
+ROUTE = ("J17_J14", "J14_J11", "J11_J6", "J6_J5", "J5_J10", "J10_J11")
+
+
+@pytest.fixture(scope="module")
+def geometry():
+    return RoadGeometry.load(NET_FILE)
+
+
+def _snapshot(edge="J5_J10", lane_pos=20.0, lane=None, in_junction=False, signal=None):
+    lane = lane if lane is not None else f"{edge}_0"
+    return SimpleNamespace(
+        edge_id=edge, lane_id=lane, lane_pos=lane_pos, in_junction=in_junction, next_signal=signal
+    )
+
+
+def _signal(distance, state="G"):
+    return SimpleNamespace(tls_id="J10", link_index=2, distance=distance, state=state)
+
+
+def test_amber_goes_to_the_next_green_light_on_the_route(geometry):
+    piece = plan_drill("amber", _snapshot(signal=_signal(120.0)), geometry, ROUTE)
+    assert piece == AmberOnApproach("J10", AMBER_TIME_TO_LINE)
+    far_red = plan_drill("amber", _snapshot(signal=_signal(220.0, "r")), geometry, ROUTE)
+    assert far_red.junction == "J10", "far off, the drill holds the light green first"
+
+
+@pytest.mark.parametrize(
+    ("snapshot", "why"),
+    [
+        (_snapshot(), "no traffic light"),
+        (_snapshot(signal=_signal(400.0)), "no traffic light"),
+        (_snapshot(signal=_signal(80.0, "r")), "not green"),
+    ],
+)
+def test_amber_is_refused_without_a_green_light_near(geometry, snapshot, why):
+    with pytest.raises(DrillUnavailable, match=why):
+        plan_drill("amber", snapshot, geometry, ROUTE)
+
+
+def test_a_breakdown_stands_ahead_in_the_learners_lane_on_a_two_lane_road(geometry):
+    piece = plan_drill("breakdown", _snapshot(lane="J5_J10_1"), geometry, ROUTE)
+    assert piece == StoppedCar("J5_J10", 20.0 + BREAKDOWN_AHEAD, 1)
+    near_end = plan_drill("breakdown", _snapshot(lane_pos=350.0), geometry, ROUTE)
+    assert near_end.edge == "J10_J11" and near_end.lane == 0, "on the next road of the route"
+
+
+@pytest.mark.parametrize(
+    ("kind", "snapshot", "why"),
+    [
+        ("breakdown", _snapshot("J14_J11"), "two lanes"),
+        ("breakdown", _snapshot(":J10_2", in_junction=True), "in a junction"),
+        ("breakdown", _snapshot("J9_J10"), "off the lesson route"),
+        ("meteor", _snapshot(), "unknown drill"),
+    ],
+)
+def test_a_drill_that_cannot_be_placed_says_why(geometry, kind, snapshot, why):
+    with pytest.raises(DrillUnavailable, match=why):
+        plan_drill(kind, snapshot, geometry, ROUTE)
+
+
+def test_the_console_and_the_protocol_ask_for_drills():
+    assert parse_input("/amber").cmd == "drill" and parse_input("/amber").kind == "amber"
+    assert parse_input("/breakdown").kind == "breakdown"
+    command = parse_client_line(b'{"cmd": "drill", "kind": "breakdown"}')
+    assert (command.cmd, command.kind) == ("drill", "breakdown")
+    with pytest.raises(LineError, match="kind"):
+        parse_client_line(b'{"cmd": "drill", "kind": "meteor"}')
+
+
+class _Instructor:
+    """Asks for a breakdown on the single-lane road at 30 s (refused), an amber at 85 s, and
+    a breakdown once the car is on Centre Avenue (J5_J10, two lanes), in the car's lane."""
+
+    def __init__(self, control: LessonControl):
+        self.control = control
+        self.asked_on_centre_avenue = False
+
+    def lesson_started(self, info):
+        pass
+
+    def lesson_paused(self, t, paused_by):
+        pass
+
+    def lesson_ended(self, outcome):
+        pass
+
+    def lesson_tick(self, tick):
+        if tick.t in (30.0, 85.0):
+            kind = "breakdown" if tick.t == 30.0 else "amber"
+            self.control.request_drill(DrillRequest(kind, "examiner"))
+        on_avenue = tick.snapshot.edge_id == "J5_J10" and tick.snapshot.lane_pos > 20.0
+        if on_avenue and not self.asked_on_centre_avenue:
+            self.asked_on_centre_avenue = True
+            self.control.request_drill(DrillRequest("breakdown", "examiner"))
+
+
+def test_drills_asked_during_a_lesson_are_placed_logged_and_driven(tmp_path):
+    control = LessonControl()
+    spec = find_lesson("signals-and-stops").with_overrides(traffic_vph=0.0, duration=300.0)
+    run_lesson(spec, tmp_path, listeners=[_Instructor(control)], control=control)
+    ticks = read_log(tmp_path).ticks
+    drills = [(t["t"], e) for t in ticks for e in t["events"] if e["type"] == "drill"]
+    notes = [e["text"] for t in ticks for e in t["events"] if e["type"] == "note"]
+    assert [(e["kind"], e["placed"]) for _, e in drills] == [
+        ("breakdown", False),
+        ("amber", True),
+        ("breakdown", True),
+    ]
+    assert "two lanes" in drills[0][1]["why"] and notes[0].startswith("drill breakdown not placed")
+    assert drills[1][1]["set_piece"]["junction"] == "J11" and drills[1][0] == 85.1
+    assert drills[2][1]["set_piece"]["edge"] == "J5_J10"
+    assert all(e["from"] == "examiner" for _, e in drills)
+    # the amber came 3 s before the line, and the car stopped for it
+    approach = [t for t in ticks if t["edge"] == "J14_J11" and t["stop"]]
+    turns = [
+        b for a, b in itertools.pairwise(approach) if (a["stop"][1], b["stop"][1]) == ("G", "y")
+    ]
+    onset = turns[-1]
+    assert onset["stop"][0] == pytest.approx(AMBER_TIME_TO_LINE * onset["speed"], abs=3.0)
+    assert min(t["speed"] for t in approach if t["t"] > onset["t"]) < 0.05
+    # the broken-down car stands in the car's lane; the car waits behind it
+    breakdown = drills[2][1]["set_piece"]
+    asked_in = next(t["lane"] for t in ticks if t["t"] == drills[2][0])
+    assert asked_in == f"J5_J10_{breakdown['lane']}"
+    last = ticks[-1]
+    assert last["lane"] == asked_in and last["speed"] < 0.05 and 2.0 < last["leader_gap"] < 6.0
+    violations = json.loads((tmp_path / "violations.json").read_text())["violations"]
+    assert violations == []
