@@ -7,18 +7,21 @@ set piece, whatever the timing of the signals or the traffic.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from citydrive.city._libsumo import libsumo as ls
 from citydrive.city.errors import CityError
 from citydrive.city.geometry import RoadGeometry
 from citydrive.city.set_pieces import (
+    AMBER,
+    GREEN,
     HOLD_DISTANCE,
     AmberOnApproach,
     PriorityCar,
     SetPiece,
     StoppedCar,
+    amber_follows_green,
 )
 
 HELD_FOR = 1.0e6
@@ -40,15 +43,17 @@ class SetPieceDirector:
         CityError: a set piece names an edge, lane or junction the network lacks.
     """
 
-    def __init__(self, pieces: Sequence[SetPiece], geometry: RoadGeometry, call):
+    def __init__(
+        self, pieces: Sequence[SetPiece], geometry: RoadGeometry, call: Callable[..., Any]
+    ):
         for piece in pieces:
             check_set_piece(piece, geometry)
         self.geometry = geometry
         self._call = call
         self._pieces = list(pieces)
         self._state = ["waiting"] * len(self._pieces)
-        """Per piece: waiting, held (an amber piece holding green) or done."""
-        self._green_phase: dict[int, int] = {}
+        """Per piece: waiting, hurrying (an amber piece moving its signal on to the learner's
+        green), held (holding that green) or done."""
 
     def add(self, piece: SetPiece) -> str:
         """Add a set piece to the running lesson (a standing car enters with the next step;
@@ -132,42 +137,71 @@ class SetPieceDirector:
         self._call(f"adding the car with priority of set piece {index}", add)
 
     def _amber(self, index: int, piece: AmberOnApproach, snapshot: Any) -> None:
+        """Hurry the plan (through its ambers) to the learner's green, hold it, and turn it
+        amber at the trigger; let go if the learner stands or is past the signal."""
+        tls, state = piece.junction, self._state[index]
         signal = snapshot.next_signal
-        if signal is None or signal.tls_id != piece.junction:
+        if signal is None or signal.tls_id != tls:
+            if state != "waiting":
+                self._let_go(index, tls)
             return
-        tls = piece.junction
-        if self._state[index] == "waiting" and signal.distance <= HOLD_DISTANCE:
-            link = signal.link_index
-            green = self._call(f"reading the plan of {tls}", _green_before_amber, tls, link)
-            if green is None:
+        if state == "waiting":
+            if signal.distance > HOLD_DISTANCE:
+                return
+            state = self._state[index] = "hurrying"
+        speed = snapshot.ego.speed
+        if speed < STANDING_SPEED:
+            self._let_go(index, tls)  # held up (a queue, a red it met): no drill this time
+            return
+        if state == "hurrying":
+            if signal.state not in GREEN:
+                self._call(f"hurrying {tls} on", _hurry, tls)
+                return
+            self._call(f"holding {tls} green", ls.trafficlight.setPhaseDuration, tls, HELD_FOR)
+            state = self._state[index] = "held"
+        if signal.distance / speed <= piece.time_to_line:
+            amber = self._call(f"reading the plan of {tls}", _amber_after, tls, signal.link_index)
+            if amber is None:
                 raise CityError(
                     f"set piece {index} ({piece.kind}): the signal plan of '{tls}' has no "
-                    f"green followed by amber for link {signal.link_index}"
+                    f"amber after this green for link {signal.link_index}"
                 )
-            self._green_phase[index] = green
-            self._call(f"holding {tls} green", _set_phase, tls, green, HELD_FOR)
-            self._state[index] = "held"
-        speed = snapshot.ego.speed
-        if (
-            self._state[index] == "held"
-            and speed > 0.5
-            and signal.distance / speed <= piece.time_to_line
-        ):
-            amber = self._green_phase[index] + 1
             self._call(f"turning {tls} amber", _set_phase, tls, amber, piece.amber_duration)
             self._state[index] = "done"
 
+    def _let_go(self, index: int, tls: str) -> None:
+        if self._state[index] == "held":
+            self._call(f"letting {tls} go", ls.trafficlight.setPhaseDuration, tls, 0.0)
+        self._state[index] = "done"
 
-def _green_before_amber(tls: str, link: int) -> int | None:
-    """Index of the phase of `tls`'s running plan that is green for `link` and is followed
-    by an amber phase for it."""
+
+STANDING_SPEED = 0.5
+"""Below this the learner stands and an amber set piece is called off [m/s]."""
+
+
+def _amber_after(tls: str, link: int) -> int | None:
+    """Index of the phase after the running one of `tls` where `link`'s green ends, if it
+    ends in amber; None otherwise."""
+    states = _plan_states(tls)
+    phase = ls.trafficlight.getPhase(tls)
+    for _ in range(len(states)):
+        phase = (phase + 1) % len(states)
+        if states[phase][link] not in GREEN:
+            return phase if states[phase][link] in AMBER else None
+    return None
+
+
+def _hurry(tls: str) -> None:
+    """End the running phase now unless it is an amber one (those run their full time)."""
+    current = ls.trafficlight.getPhase(tls)
+    if not any(c in AMBER for c in _plan_states(tls)[current]):
+        ls.trafficlight.setPhaseDuration(tls, 0.0)
+
+
+def _plan_states(tls: str) -> list[str]:
     program = ls.trafficlight.getProgram(tls)
     logic = next(p for p in ls.trafficlight.getAllProgramLogics(tls) if p.programID == program)
-    states = [phase.state for phase in logic.phases]
-    for i in range(len(states) - 1):
-        if states[i][link] in "Gg" and states[i + 1][link] in "yY":
-            return i
-    return None
+    return [phase.state for phase in logic.phases]
 
 
 def _set_phase(tls: str, phase: int, duration: float | None) -> None:
@@ -200,5 +234,39 @@ def _check_on_network(piece: SetPiece, geometry: RoadGeometry) -> None:
     else:
         geometry.junction_type(piece.junction)  # the junction exists
         geometry.check_route(piece.route)
-        if geometry.edge_end_junction(piece.route[0]) != piece.junction:
-            raise CityError(f"edge '{piece.route[0]}' does not lead into '{piece.junction}'")
+        first = piece.route[0]
+        if geometry.edge_end_junction(first) != piece.junction:
+            raise CityError(f"edge '{first}' does not lead into '{piece.junction}'")
+        longest = geometry.edge_length(first) / geometry.speed_limit(geometry.start_lane(first))
+        if piece.arrival_time > longest:
+            raise CityError(
+                f"an arrival time of {piece.arrival_time:g} s is more than the {longest:.1f} s "
+                f"edge '{first}' takes at its speed limit"
+            )
+
+
+def check_set_piece_on_route(piece: SetPiece, geometry: RoadGeometry, route: Sequence[str]) -> None:
+    """Raise `CityError` unless the learner meets `piece` on `route`: its junction is passed,
+    and an amber piece's signal turns the route's way through it from green to amber."""
+    if isinstance(piece, StoppedCar):
+        return
+    passages = [
+        i for i, edge in enumerate(route[:-1]) if geometry.edge_end_junction(edge) == piece.junction
+    ]
+    if not passages:
+        raise CityError(
+            f"set piece {piece.kind}: the route does not pass junction '{piece.junction}'"
+        )
+    if isinstance(piece, AmberOnApproach):
+        plan = geometry.signal_plan(piece.junction)
+        for i in passages:
+            links = [
+                c.tls_link_index
+                for c in geometry.edge_connections(route[i])
+                if c.tls_id == piece.junction and geometry.lane(c.to_lane).edge_id == route[i + 1]
+            ]
+            if not links or not all(amber_follows_green(plan, link) for link in links):
+                raise CityError(
+                    f"set piece {piece.kind}: the signal at '{piece.junction}' never turns the "
+                    f"way from {route[i]} to {route[i + 1]} from green to amber"
+                )

@@ -94,12 +94,12 @@ class RoadGeometry:
 
     @classmethod
     def load(cls, net_path: str | Path) -> RoadGeometry:
-        """Read a `.net.xml` (internal lanes included, signal programs left out)."""
+        """Read a `.net.xml` (internal lanes and signal programs included)."""
         path = Path(net_path)
         if not path.is_file():
             raise CityError(f"network file not found: {path}")
         try:
-            net = sumolib.net.readNet(str(path), withInternal=True, withPrograms=False)
+            net = sumolib.net.readNet(str(path), withInternal=True, withPrograms=True)
         except Exception as error:  # sumolib raises whatever its XML parser raises
             raise CityError(f"cannot read the SUMO network {path}: {error}") from error
         return cls(net, path)
@@ -242,6 +242,20 @@ class RoadGeometry:
             if (y0 > y) != (y1 > y) and x < x0 + (y - y0) * (x1 - x0) / (y1 - y0):
                 inside = not inside
         return inside
+
+    def signal_plan(self, tls_id: str) -> tuple[str, ...]:
+        """The state strings of the phases of a signal's first program, as built into the net
+        (a running simulation may switch programs).
+
+        Raises:
+            CityError: the network has no signal `tls_id`.
+        """
+        try:
+            programs = self.net.getTLS(tls_id).getPrograms()
+        except KeyError:
+            raise CityError(f"the network has no traffic light '{tls_id}'") from None
+        program = programs[min(programs)]
+        return tuple(phase.state for phase in program.getPhases())
 
     @cached_property
     def traffic_light_positions(self) -> dict[str, tuple[float, float]]:

@@ -244,9 +244,11 @@ class SnapshotBuilder:
         if not found or not found[0]:
             return None
         vid, gap = found
-        if gap < -self.car.length:
+        other = next((v for v in nearby if v.id == vid), None)
+        length = other.length if other is not None else self.car.length
+        if gap < -(self.car.length + length):
             return None  # driven through it: SUMO still lists it ahead, with a growing overlap
-        speed = next((v.speed for v in nearby if v.id == vid), None)
+        speed = other.speed if other is not None else None
         if speed is None:
             speed = ls.vehicle.getSpeed(vid)
         return Leader(vehicle_id=vid, gap=gap, speed=speed)

@@ -1,19 +1,23 @@
 """Set pieces: traffic an examiner arranges on purpose, placed by where the learner is.
 
 A lesson may ask for a car standing on the road, a signal that turns amber as the learner
-comes up to it, or a car with priority that reaches a junction just as the learner does.
+comes up to it, or a car with priority that reaches a junction just after the learner.
 This module holds what a set piece is and how a lesson file writes it;
 `citydrive.city.director` puts them into SUMO.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 HOLD_DISTANCE = 150.0
 """An amber set piece holds its signal green for the learner from this far off [m]."""
+GREEN = ("G", "g")
+AMBER = ("y", "Y")
+"""Signal states of a link (SUMO's characters)."""
 
 
 @dataclass(frozen=True)
@@ -75,13 +79,14 @@ FIELDS: dict[str, dict[str, str]] = {
     },
     PriorityCar.kind: {
         "junction": "the id of the junction where the car with priority comes",
-        "route": "a list of edge ids; the first one leads into the junction",
+        "route": "a list of two or more edge ids; the first one leads into the junction",
         "trigger_distance_m": "the learner's distance to the stop line when it is added (> 0)",
         "arrival_time_s": "seconds until it reaches the junction (> 0)",
     },
 }
 """The keys of each kind of set piece (beside `kind`) and what each expects."""
 OPTIONAL = {"lane", "amber_s"}
+"""Keys a set piece may leave out (lane 0; the signal plan's amber)."""
 
 
 class SetPieceError(ValueError):
@@ -115,7 +120,8 @@ def parse_set_piece(mapping: Any) -> SetPiece:
 
     def number(key: str) -> float:
         value = mapping[key]
-        if isinstance(value, bool) or not isinstance(value, int | float) or value <= 0:
+        number_type = isinstance(value, int | float) and not isinstance(value, bool)
+        if not number_type or not math.isfinite(value) or value <= 0:
             raise SetPieceError(key, fields[key], value)
         return float(value)
 
@@ -134,7 +140,7 @@ def parse_set_piece(mapping: Any) -> SetPiece:
         amber = number("amber_s") if "amber_s" in mapping else None
         return AmberOnApproach(text("junction"), number("time_to_line_s"), amber)
     route = mapping["route"]
-    if not isinstance(route, list) or not route or not all(isinstance(e, str) for e in route):
+    if not isinstance(route, list) or len(route) < 2 or not all(isinstance(e, str) for e in route):
         raise SetPieceError("route", fields["route"], route)
     return PriorityCar(
         text("junction"), tuple(route), number("trigger_distance_m"), number("arrival_time_s")
@@ -181,4 +187,13 @@ def describe_set_piece(piece: SetPiece) -> str:
     return (
         f"a car with priority along {' '.join(piece.route)} reaches {piece.junction} "
         f"{piece.arrival_time:g} s after the car is {piece.trigger_distance:g} m from the line"
+    )
+
+
+def amber_follows_green(states: Sequence[str], link: int) -> bool:
+    """Whether a signal plan (its phases' state strings) turns `link` from green to amber
+    somewhere (the last phase runs on into the first)."""
+    count = len(states)
+    return any(
+        states[i][link] in GREEN and states[(i + 1) % count][link] in AMBER for i in range(count)
     )

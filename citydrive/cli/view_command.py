@@ -51,7 +51,7 @@ def run(args: argparse.Namespace) -> int:
     info = lesson_info(hello, client)
     viewer.lesson_started(info)
     frames = 0
-    last_tick = time.perf_counter()
+    pace = StreamPace()
     try:
         while not feed.ended and viewer.control is not None:
             ticks = feed.take()
@@ -61,15 +61,33 @@ def run(args: argparse.Namespace) -> int:
                 if args.frames is not None and frames >= args.frames:
                     return _finish(viewer, args.screenshot, feed)
             if ticks:
-                last_tick = time.perf_counter()
+                pace.tick(ticks[-1].t, time.perf_counter())
             elif viewer.frame is not None:
-                viewer.lesson_between(
-                    time.perf_counter() - last_tick
-                )  # a served lesson is real time
+                viewer.lesson_between(pace.since(time.perf_counter()))
             time.sleep(FRAME_TIME)
     except KeyboardInterrupt:
         pass
     return _finish(viewer, args.screenshot, feed)
+
+
+class StreamPace:
+    """How fast a served lesson runs, from when its ticks arrive: the simulated time since
+    the last tick, for in-between frames (a served lesson may run at any `--speed`)."""
+
+    def __init__(self) -> None:
+        self._last: tuple[float, float] | None = None
+        self.speed = 1.0
+        """Simulated seconds per wall second, from the last two ticks (1 until known)."""
+
+    def tick(self, t: float, wall: float) -> None:
+        """A tick of lesson time `t` [s] arrived at wall time `wall` [s]."""
+        if self._last is not None and wall > self._last[1] and t > self._last[0]:
+            self.speed = min(max((t - self._last[0]) / (wall - self._last[1]), 0.1), 50.0)
+        self._last = (t, wall)
+
+    def since(self, wall: float) -> float:
+        """Simulated time since the last tick at wall time `wall` [s]."""
+        return 0.0 if self._last is None else (wall - self._last[1]) * self.speed
 
 
 def _finish(viewer, screenshot: Path | None, feed) -> int:

@@ -113,6 +113,8 @@ class Pacer:
         self.speed = speed
         self._origin = time.perf_counter()
         self._simulated_at_origin = 0.0
+        self._between_cost = 0.0
+        """Wall time the last in-between call took [s]."""
 
     def restart(self, simulated: float) -> None:
         """Count from now on (after a pause)."""
@@ -127,7 +129,8 @@ class Pacer:
     ) -> None:
         """Sleep until simulated time `simulated` [s] is due. While it waits, `between` is
         called every `frame_time` [s] of wall time with the simulated time gone by since the
-        wait began [s] (for in-between frames of a view)."""
+        wait began [s] (for in-between frames of a view), but never when its last call took
+        longer than the time left, so it does not make the next tick late."""
         if self.speed is None:
             return
         due = self._origin + (simulated - self._simulated_at_origin) / self.speed
@@ -141,6 +144,11 @@ class Pacer:
                 time.sleep(due - now)
                 return
             if now >= next_frame:
+                if due - now <= self._between_cost:
+                    time.sleep(due - now)  # no time for another frame
+                    return
                 between((now - began) * self.speed)
-                next_frame = max(next_frame + frame_time, time.perf_counter())
+                after = time.perf_counter()
+                self._between_cost = after - now
+                next_frame = max(next_frame + frame_time, after)
             time.sleep(max(min(due, next_frame) - time.perf_counter(), 0.0))

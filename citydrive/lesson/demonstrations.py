@@ -14,13 +14,6 @@ from citydrive.lesson.catalogue import find_lesson
 class Demonstration(NamedTuple):
     """A lesson cut short with one knob, and the fault it must give."""
 
-    def lesson_spec(self):
-        """The shipped lesson with this knob, duration, traffic and set pieces."""
-        spec = find_lesson(self.lesson).with_overrides(
-            duration=float(self.duration), misbehave=(self.knob,), traffic_vph=self.traffic_vph
-        )
-        return replace(spec, set_pieces=self.set_pieces) if self.set_pieces else spec
-
     lesson: str
     knob: str
     duration: float
@@ -32,6 +25,13 @@ class Demonstration(NamedTuple):
     """The edge or junction of the fault."""
     set_pieces: tuple[SetPiece, ...] = ()
     """Traffic arranged for the fault: the car to hit, the amber, the car to give way to."""
+
+    def lesson_spec(self):
+        """The shipped lesson with this knob, duration, traffic and set pieces."""
+        spec = find_lesson(self.lesson).with_overrides(
+            duration=float(self.duration), misbehave=(self.knob,), traffic_vph=self.traffic_vph
+        )
+        return replace(spec, set_pieces=self.set_pieces) if self.set_pieces else spec
 
 
 DEMONSTRATIONS = (

@@ -7,7 +7,14 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-from citydrive.city.set_pieces import HOLD_DISTANCE, AmberOnApproach, SetPiece, StoppedCar
+from citydrive.city.set_pieces import (
+    GREEN,
+    HOLD_DISTANCE,
+    AmberOnApproach,
+    SetPiece,
+    StoppedCar,
+    amber_follows_green,
+)
 
 DRILLS = {
     "amber": "the next traffic light turns amber when the car is 3 s from its line",
@@ -42,16 +49,18 @@ def plan_drill(kind: str, snapshot: Any, geometry: Any, route: Sequence[str]) ->
     if snapshot is None:
         raise DrillUnavailable("the lesson has not started yet")
     if kind == "amber":
-        return _amber(snapshot)
+        return _amber(snapshot, geometry)
     return _breakdown(snapshot, geometry, route)
 
 
-def _amber(snapshot: Any) -> AmberOnApproach:
+def _amber(snapshot: Any, geometry: Any) -> AmberOnApproach:
     signal = snapshot.next_signal
     if signal is None or signal.distance > AMBER_RANGE:
         raise DrillUnavailable(f"no traffic light within {AMBER_RANGE:.0f} m on the route")
-    if signal.distance <= HOLD_DISTANCE and signal.state not in ("G", "g"):
+    if signal.distance <= HOLD_DISTANCE and signal.state not in GREEN:
         raise DrillUnavailable(f"the light at {signal.tls_id} ahead is not green")
+    if not amber_follows_green(geometry.signal_plan(signal.tls_id), signal.link_index):
+        raise DrillUnavailable(f"the light at {signal.tls_id} never shows amber for this lane")
     return AmberOnApproach(signal.tls_id, AMBER_TIME_TO_LINE)
 
 

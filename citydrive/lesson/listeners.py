@@ -59,4 +59,5 @@ class LessonListener(Protocol):
 
     # Optional: a listener may also have `lesson_between(since: float) -> None`, called about
     # 60 times a second while a paced lesson waits for its next tick, with the simulated
-    # time since the last tick [s] (the view draws in-between frames with it).
+    # time since the wait began, just after the last tick was handed out [s] (the view draws
+    # in-between frames with it). Like `lesson_tick`, an exception in it ends the lesson.

@@ -13,7 +13,7 @@ import numpy as np
 
 from citydrive.cars import load_car
 from citydrive.city import City, CityError, RoadGeometry
-from citydrive.city.director import check_set_piece
+from citydrive.city.director import check_set_piece, check_set_piece_on_route
 from citydrive.city.set_pieces import describe_set_piece, set_piece_document
 from citydrive.drivers.autopilot import Autopilot
 from citydrive.drivers.base import ControlSource
@@ -109,7 +109,7 @@ def run_lesson(
     engine = make_engine(spec.engine, car, gearbox=spec.gearbox)
     geometry = RoadGeometry.load(spec.network)
     route = resolve_route(spec, geometry)
-    _check_set_pieces(spec, geometry)
+    _check_set_pieces(spec, geometry, route)
     path = RoutePath(geometry, route)
     along_route = RouteProgress(path, car.cg_to_rear_axle)
     if driver is None:
@@ -298,11 +298,12 @@ def _place_drills(
     return placed
 
 
-def _check_set_pieces(spec: LessonSpec, geometry: RoadGeometry) -> None:
+def _check_set_pieces(spec: LessonSpec, geometry: RoadGeometry, route: Sequence[str]) -> None:
     """Raise `LessonFileError` naming the set piece that does not fit the network."""
     for index, piece in enumerate(spec.set_pieces):
         try:
             check_set_piece(piece, geometry)
+            check_set_piece_on_route(piece, geometry, route)
         except CityError as error:
             raise LessonFileError(
                 spec.source or spec.network,

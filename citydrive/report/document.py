@@ -124,6 +124,7 @@ def build_document(
             "misbehave": list(lesson.get("misbehave") or []),
             "planned_duration_s": planned,
             "traffic_vph": (lesson.get("traffic") or {}).get("vehicles_per_hour"),
+            "set_pieces": list(lesson.get("set_pieces") or []),
         },
         "car": str(header.get("car") or lesson.get("car") or ""),
         "engine": str(header.get("engine") or lesson.get("engine") or ""),

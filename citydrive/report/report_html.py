@@ -8,6 +8,7 @@ from html import escape
 from pathlib import Path
 from typing import Any
 
+from citydrive.city.set_pieces import SetPieceError, describe_set_piece, parse_set_piece
 from citydrive.report import formatting
 from citydrive.report.html_page import image, page, table
 from citydrive.report.scoring import FAULT_SEVERITIES
@@ -99,7 +100,17 @@ def _summary(document: dict[str, Any]) -> str:
         ["How it ended", escape(document["end_reason"])],
         ["Faults", ", ".join(f"{counts[s]} {s}" for s in ("advice", *FAULT_SEVERITIES))],
     ]
+    arranged = [_arranged(piece) for piece in document["lesson"].get("set_pieces") or []]
+    if arranged:
+        rows.append(["Arranged traffic", "<br>".join(escape(line) for line in arranged)])
     return table([], rows)
+
+
+def _arranged(document: dict[str, Any]) -> str:
+    try:
+        return describe_set_piece(parse_set_piece(document))
+    except SetPieceError:
+        return str(document)
 
 
 def _picture(violation: dict[str, Any], lesson_dir: Path) -> str:

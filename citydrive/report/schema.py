@@ -74,7 +74,9 @@ REPORT_SCHEMA: dict[str, Any] = {
                     "misbehave": {"type": "array", "items": _STRING},
                     "planned_duration_s": _OPT_NUMBER,
                     "traffic_vph": _OPT_NUMBER,
-                }
+                    "set_pieces": {"type": "array", "items": {"type": "object"}},
+                },
+                optional=("set_pieces",),
             ),
             "car": _STRING,
             "engine": _STRING,

@@ -116,10 +116,10 @@ class ViewerListener:
         self.present()
 
     def lesson_between(self, since: float) -> None:
-        """Take the events and draw the last tick carried forward by `since` [s] (a window
-        only: pictures are of ticks)."""
+        """Take the events and draw the last tick carried forward by `since` [s] of
+        simulated time since it was drawn (a window only: pictures are of ticks)."""
         self.handle_events()
-        if self.window is None or self.frame is None or self.frame.ended:
+        if self.window is None or self.frame is None:
             return
         self.draw(frame_ahead(self.frame, since))
         self.present()

@@ -52,7 +52,7 @@ BAD = [
         {"kind": "priority_car", "junction": "J5", "route": "J10_J5",
          "trigger_distance_m": 30, "arrival_time_s": 6},
         "route",
-        "list of edge ids",
+        "two or more edge ids",
     ),
 ]  # fmt: skip
 
@@ -140,3 +140,64 @@ def test_a_lesson_whose_set_piece_misses_the_network_is_refused_before_it_starts
     said = capsys.readouterr().err
     assert str(path) in said and "key 'set_pieces[0]'" in said and "no traffic light" in said
     assert not (out / "lesson.jsonl").exists(), "no log is started for a lesson that cannot run"
+
+
+def _lesson_file(tmp_path: Path, name: str, route: list[str], pieces: list[dict]) -> Path:
+    document = yaml.safe_load(lesson_files()["first-drive"].read_text())
+    document.update(network=str(NET_FILE), route={"edges": route}, set_pieces=pieces)
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(document))
+    return path
+
+
+REFUSED = [
+    (
+        "a right turn that is always green",
+        ["J5_J10", "J10_J11", "J11_J14"],
+        {"kind": "amber_on_approach", "junction": "J11", "time_to_line_s": 3},
+        "never turns the way from J10_J11 to J11_J14 from green to amber",
+    ),
+    (
+        "a junction off the route",
+        ["J4_J1", "J1_J2", "J2_J5"],
+        {"kind": "amber_on_approach", "junction": "J11", "time_to_line_s": 3},
+        "does not pass junction 'J11'",
+    ),
+    (
+        "a priority car from too far",
+        ["J6_J5", "J5_J10"],
+        {"kind": "priority_car", "junction": "J5", "route": ["J10_J5", "J5_J2"],
+         "trigger_distance_m": 30, "arrival_time_s": 60},
+        "more than the 27.2 s edge 'J10_J5' takes",
+    ),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("what", "route", "piece", "says"), REFUSED, ids=[r[0] for r in REFUSED])
+def test_a_set_piece_the_learner_would_never_meet_is_refused(
+    tmp_path, capsys, what, route, piece, says
+):
+    path = _lesson_file(tmp_path, "refused", route, [piece])
+    out = tmp_path / "out"
+    assert main(["lesson", "run", str(path), "--headless", "--no-history", "--out", str(out)]) == 2
+    said = capsys.readouterr().err
+    assert str(path) in said and "key 'set_pieces[0]'" in said and says in said
+    assert not (out / "lesson.jsonl").exists()
+
+
+def test_not_a_number_is_not_a_distance():
+    with pytest.raises(SetPieceError, match="> 0"):
+        parse_set_piece({"kind": "stopped_car", "edge": "J2_J5", "position_m": float("nan")})
+
+
+def test_an_amber_piece_lets_the_signal_go_when_the_learner_is_held_up(tmp_path):
+    """A broken-down car 100 m before J11 holds the learner up inside the amber piece's
+    range: the signal is let go and runs its plan again while the car waits."""
+    spec = find_lesson("signals-and-stops").with_overrides(duration=200.0, traffic_vph=0.0)
+    pieces = (StoppedCar("J14_J11", 478.0), AmberOnApproach("J11", time_to_line=3.0))
+    violations, ticks = _careful(tmp_path, dataclasses.replace(spec, set_pieces=pieces))
+    assert violations == []
+    waiting = [t for t in ticks if t["edge"] == "J14_J11" and t["speed"] < 0.05 and t["t"] > 100]
+    assert waiting and 95.0 < waiting[-1]["stop"][0] < 110.0, "it waits behind the car"
+    seen = {t["stop"][1] for t in waiting}
+    assert {"G", "y", "r"} <= seen, f"the signal runs its plan again, saw {seen}"

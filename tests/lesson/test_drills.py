@@ -59,6 +59,10 @@ def test_amber_goes_to_the_next_green_light_on_the_route(geometry):
         (_snapshot(), "no traffic light"),
         (_snapshot(signal=_signal(400.0)), "no traffic light"),
         (_snapshot(signal=_signal(80.0, "r")), "not green"),
+        (
+            _snapshot(signal=SimpleNamespace(tls_id="J11", link_index=7, distance=90, state="G")),
+            "never shows amber",
+        ),
     ],
 )
 def test_amber_is_refused_without_a_green_light_near(geometry, snapshot, why):

@@ -39,7 +39,7 @@ def test_notes_and_messages_are_in_the_report(tmp_path):
     spec = find_lesson("first-drive").with_overrides(traffic_vph=0.0, duration=30.0)
     run_lesson(spec, tmp_path, listeners=[_Instructor(control)], control=control)
     report = build_report(tmp_path)
-    validate(report.document)
+    assert validate(report.document) == []
     entries = report.document["instructor"]
     assert [(e["t"], e["note"], e["text"]) for e in entries] == [
         (2.1, True, "late <b>mirror</b> check"),
@@ -50,3 +50,14 @@ def test_notes_and_messages_are_in_the_report(tmp_path):
     html = report.html_path.read_text()
     assert "late &lt;b&gt;mirror&lt;/b&gt; check" in html and "<b>mirror</b>" not in html
     assert "<h2>The instructor's notes and messages</h2>" in html
+
+
+def test_the_set_pieces_of_a_lesson_are_in_its_report(tmp_path):
+    spec = find_lesson("junction-decisions").with_overrides(duration=5.0)
+    run_lesson(spec, tmp_path)
+    report = build_report(tmp_path)
+    assert validate(report.document) == []
+    kinds = [piece["kind"] for piece in report.document["lesson"]["set_pieces"]]
+    assert kinds == ["amber_on_approach", "priority_car"]
+    html = report.html_path.read_text()
+    assert "Arranged traffic" in html and "the light at J11 turns amber for 4 s" in html

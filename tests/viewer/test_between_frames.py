@@ -99,3 +99,14 @@ def test_a_paced_lesson_draws_in_between_frames_in_the_window(tmp_path):
         assert 0.0 < travelled <= 1.5 * step + 0.05
         checked += 1
     assert checked >= 10
+
+
+def test_the_remote_view_reads_the_pace_of_the_stream_from_its_ticks():
+    from citydrive.cli.view_command import StreamPace
+
+    pace = StreamPace()
+    assert pace.since(5.0) == 0.0
+    pace.tick(10.0, 100.0)
+    pace.tick(10.1, 100.2)  # a lesson served at half speed
+    assert pace.speed == pytest.approx(0.5)
+    assert pace.since(100.25) == pytest.approx(0.025)
