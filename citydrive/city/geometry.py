@@ -212,6 +212,12 @@ class RoadGeometry:
         """The junction an edge leads into."""
         return self._edge(edge_id).getToNode().getID()
 
+    def incoming_edges(self, junction_id: str) -> tuple[str, ...]:
+        """The normal edges that lead into a junction."""
+        return tuple(
+            edge.getID() for edge in self._node(junction_id).getIncoming() if not edge.isSpecial()
+        )
+
     def edge_start_junction(self, edge_id: str) -> str:
         """The junction an edge starts from."""
         return self._edge(edge_id).getFromNode().getID()

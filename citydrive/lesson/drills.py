@@ -1,9 +1,11 @@
 """Drills an instructor asks for while the lesson runs: the next signal turns amber as the
-learner comes up to it, or a car has broken down ahead. `plan_drill` turns the request into
+learner comes up to it, a car has broken down ahead, or a car with priority comes at the
+next junction where the learner must give way. `plan_drill` turns the request into
 a set piece placed from where the learner is now; the loop hands it to the city."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -11,6 +13,7 @@ from citydrive.city.set_pieces import (
     GREEN,
     HOLD_DISTANCE,
     AmberOnApproach,
+    PriorityCar,
     SetPiece,
     StoppedCar,
     amber_follows_green,
@@ -20,6 +23,8 @@ DRILLS = {
     "amber": "the next traffic light turns amber when the car is 3 s from its line",
     "breakdown": "a broken-down car stands in the learner's lane about 80 m ahead "
     "(roads with two lanes in the learner's direction only, so it can be passed)",
+    "priority": "a car with priority comes straight across the next junction where the "
+    "learner must give way, 6.5 s after the learner is 30 m from the line",
 }
 """The drills and what each does."""
 DRILL_SOURCE = "citydrive"
@@ -32,6 +37,14 @@ BREAKDOWN_AHEAD = 80.0
 """How far ahead of the learner's front the broken-down car stands [m]."""
 BREAKDOWN_EDGE_MARGIN = 15.0
 """The broken-down car keeps this far from either end of its edge [m]."""
+PRIORITY_TRIGGER = 30.0
+"""The priority drill's car is put in when the learner is this far from the line [m]..."""
+PRIORITY_ARRIVAL = 6.5
+"""... to reach the junction this much later [s]."""
+PRIORITY_RANGE = (40.0, 250.0)
+"""The priority drill needs the give-way line this far ahead [m] (nearer, too late to set)."""
+GIVE_WAY_STATES = ("m", "=", "s", "w")
+"""Link states at which the learner must give way (minor road, equal, stop sign, all-way)."""
 
 
 class DrillUnavailable(ValueError):
@@ -50,6 +63,8 @@ def plan_drill(kind: str, snapshot: Any, geometry: Any, route: Sequence[str]) ->
         raise DrillUnavailable("the lesson has not started yet")
     if kind == "amber":
         return _amber(snapshot, geometry)
+    if kind == "priority":
+        return _priority(snapshot, geometry)
     return _breakdown(snapshot, geometry, route)
 
 
@@ -91,3 +106,36 @@ def _breakdown(snapshot: Any, geometry: Any, route: Sequence[str]) -> StoppedCar
         "no road with two lanes in the learner's direction just ahead: a broken-down car "
         "would block the road"
     )
+
+
+def _priority(snapshot: Any, geometry: Any) -> PriorityCar:
+    stop = snapshot.next_stop
+    if stop is None or stop.link_state not in GIVE_WAY_STATES:
+        raise DrillUnavailable("the learner has priority at the next junction")
+    near, far = PRIORITY_RANGE
+    if not near <= stop.distance <= far:
+        raise DrillUnavailable(
+            f"the next give-way line is {stop.distance:.0f} m ahead; ask {near:.0f}-{far:.0f} m "
+            "before it"
+        )
+    learner = geometry.lane_pose(snapshot.lane_id, geometry.lane(snapshot.lane_id).length)[2]
+    candidates = []
+    for edge in geometry.incoming_edges(stop.junction_id):
+        if edge == snapshot.edge_id:
+            continue
+        lane = geometry.start_lane(edge)
+        if geometry.edge_length(edge) / geometry.speed_limit(lane) < PRIORITY_ARRIVAL:
+            continue  # too short to come from far enough
+        heading = geometry.lane_pose(lane, geometry.lane(lane).length)[2]
+        turn = math.atan2(math.sin(heading - learner), math.cos(heading - learner))
+        if not math.radians(45) < abs(turn) < math.radians(135):
+            continue  # the same way or the opposite way: not across the learner's path
+        for connection in geometry.edge_connections(edge):
+            if connection.direction == "s" and connection.state == "M":
+                onward = geometry.lane(connection.to_lane).edge_id
+                candidates.append((turn > 0, edge, onward))  # from the left first
+                break
+    if not candidates:
+        raise DrillUnavailable(f"no road with priority crosses junction {stop.junction_id}")
+    _, edge, onward = min(candidates)
+    return PriorityCar(stop.junction_id, (edge, onward), PRIORITY_TRIGGER, PRIORITY_ARRIVAL)

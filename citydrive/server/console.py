@@ -4,7 +4,7 @@ so it works in any terminal and in tmux.
 It prints a status line once every `every` seconds of lesson time (speed, limit, gear,
 rpm, road), every warning, violation and message as it comes, and what the server says.
 A typed line goes to the candidate; ``/pause``, ``/resume``, ``/end``, ``/note TEXT``,
-``/amber`` and ``/breakdown`` (drills), ``/help`` and ``/quit`` are commands. The
+``/amber``, ``/breakdown`` and ``/priority`` (drills), ``/help`` and ``/quit`` are commands. The
 rendering functions are pure.
 """
 
@@ -22,7 +22,8 @@ HELP = (
     "type a line and press Enter to send it to the candidate; "
     "/note TEXT (log only), /pause, /resume, /end (end the lesson), "
     "/amber (the next light turns amber 3 s before you reach it), "
-    "/breakdown (a broken-down car ahead on a two-lane road), /quit, /help"
+    "/breakdown (a broken-down car ahead on a two-lane road), "
+    "/priority (a car with priority at the next junction where you give way), /quit, /help"
 )
 
 

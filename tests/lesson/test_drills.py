@@ -1,6 +1,7 @@
 """Drills an instructor asks for during a lesson: where `plan_drill` puts them (real network,
 hand-made snapshots), and on real SUMO a lesson that gets a refused breakdown, an amber at
-J11 and a broken-down car on Centre Avenue, all three in its log, driven without a fault."""
+J11, a car with priority at J5 and a broken-down car on Centre Avenue, all in its log,
+driven without a fault."""
 
 from __future__ import annotations
 
@@ -12,12 +13,14 @@ from types import SimpleNamespace
 import pytest
 
 from citydrive.city import RoadGeometry
-from citydrive.city.set_pieces import AmberOnApproach, StoppedCar
+from citydrive.city.set_pieces import AmberOnApproach, PriorityCar, StoppedCar
 from citydrive.lesson.catalogue import find_lesson
 from citydrive.lesson.control import DrillRequest, LessonControl
 from citydrive.lesson.drills import (
     AMBER_TIME_TO_LINE,
     BREAKDOWN_AHEAD,
+    PRIORITY_ARRIVAL,
+    PRIORITY_TRIGGER,
     DrillUnavailable,
     plan_drill,
 )
@@ -35,11 +38,20 @@ def geometry():
     return RoadGeometry.load(NET_FILE)
 
 
-def _snapshot(edge="J5_J10", lane_pos=20.0, lane=None, in_junction=False, signal=None):
+def _snapshot(edge="J5_J10", lane_pos=20.0, lane=None, in_junction=False, signal=None, stop=None):
     lane = lane if lane is not None else f"{edge}_0"
     return SimpleNamespace(
-        edge_id=edge, lane_id=lane, lane_pos=lane_pos, in_junction=in_junction, next_signal=signal
+        edge_id=edge,
+        lane_id=lane,
+        lane_pos=lane_pos,
+        in_junction=in_junction,
+        next_signal=signal,
+        next_stop=stop,
     )
+
+
+def _give_way(distance=100.0, state="m", junction="J5"):
+    return SimpleNamespace(distance=distance, link_state=state, junction_id=junction)
 
 
 def _signal(distance, state="G"):
@@ -77,9 +89,18 @@ def test_a_breakdown_stands_ahead_in_the_learners_lane_on_a_two_lane_road(geomet
     assert near_end.edge == "J10_J11" and near_end.lane == 0, "on the next road of the route"
 
 
+def test_a_priority_car_comes_from_the_left_on_the_road_with_priority(geometry):
+    snapshot = _snapshot("J6_J5", lane_pos=480.0, stop=_give_way())
+    piece = plan_drill("priority", snapshot, geometry, ROUTE)
+    assert piece == PriorityCar("J5", ("J10_J5", "J5_J2"), PRIORITY_TRIGGER, PRIORITY_ARRIVAL)
+
+
 @pytest.mark.parametrize(
     ("kind", "snapshot", "why"),
     [
+        ("priority", _snapshot("J6_J5", stop=_give_way(state="M")), "has priority"),
+        ("priority", _snapshot("J6_J5", stop=_give_way(distance=20.0)), "ask 40-250 m"),
+        ("priority", _snapshot("J6_J5"), "has priority"),
         ("breakdown", _snapshot("J14_J11"), "two lanes"),
         ("breakdown", _snapshot(":J10_2", in_junction=True), "in a junction"),
         ("breakdown", _snapshot("J9_J10"), "off the lesson route"),
@@ -94,6 +115,7 @@ def test_a_drill_that_cannot_be_placed_says_why(geometry, kind, snapshot, why):
 def test_the_console_and_the_protocol_ask_for_drills():
     assert parse_input("/amber").cmd == "drill" and parse_input("/amber").kind == "amber"
     assert parse_input("/breakdown").kind == "breakdown"
+    assert parse_input("/priority").kind == "priority"
     command = parse_client_line(b'{"cmd": "drill", "kind": "breakdown"}')
     assert (command.cmd, command.kind) == ("drill", "breakdown")
     with pytest.raises(LineError, match="kind"):
@@ -101,12 +123,14 @@ def test_the_console_and_the_protocol_ask_for_drills():
 
 
 class _Instructor:
-    """Asks for a breakdown on the single-lane road at 30 s (refused), an amber at 85 s, and
-    a breakdown once the car is on Centre Avenue (J5_J10, two lanes), in the car's lane."""
+    """Asks for a breakdown on the single-lane road at 30 s (refused), an amber at 85 s, a
+    car with priority 130 m before J5, and a breakdown once the car is on Centre Avenue
+    (J5_J10, two lanes), in the car's lane."""
 
     def __init__(self, control: LessonControl):
         self.control = control
         self.asked_on_centre_avenue = False
+        self.asked_j5 = False
 
     def lesson_started(self, info):
         pass
@@ -121,6 +145,10 @@ class _Instructor:
         if tick.t in (30.0, 85.0):
             kind = "breakdown" if tick.t == 30.0 else "amber"
             self.control.request_drill(DrillRequest(kind, "examiner"))
+        stop = tick.snapshot.next_stop
+        if tick.snapshot.edge_id == "J6_J5" and stop and stop.distance < 130 and not self.asked_j5:
+            self.asked_j5 = True
+            self.control.request_drill(DrillRequest("priority", "examiner"))
         on_avenue = tick.snapshot.edge_id == "J5_J10" and tick.snapshot.lane_pos > 20.0
         if on_avenue and not self.asked_on_centre_avenue:
             self.asked_on_centre_avenue = True
@@ -137,11 +165,15 @@ def test_drills_asked_during_a_lesson_are_placed_logged_and_driven(tmp_path):
     assert [(e["kind"], e["placed"]) for _, e in drills] == [
         ("breakdown", False),
         ("amber", True),
+        ("priority", True),
         ("breakdown", True),
     ]
     assert "two lanes" in drills[0][1]["why"] and notes[0].startswith("drill breakdown not placed")
     assert drills[1][1]["set_piece"]["junction"] == "J11" and drills[1][0] == 85.1
-    assert drills[2][1]["set_piece"]["edge"] == "J5_J10"
+    assert drills[2][1]["set_piece"]["route"] == ["J10_J5", "J5_J2"]
+    at_j5 = [t for t in ticks if t["edge"] == "J6_J5" and t["stop"] and t["stop"][0] < 5.0]
+    assert min(t["speed"] for t in at_j5) < 0.05, "it gave way to the car with priority"
+    assert drills[3][1]["set_piece"]["edge"] == "J5_J10"
     assert all(e["from"] == "examiner" for _, e in drills)
     # the amber came 3 s before the line, and the car stopped for it
     approach = [t for t in ticks if t["edge"] == "J14_J11" and t["stop"]]
@@ -152,8 +184,8 @@ def test_drills_asked_during_a_lesson_are_placed_logged_and_driven(tmp_path):
     assert onset["stop"][0] == pytest.approx(AMBER_TIME_TO_LINE * onset["speed"], abs=3.0)
     assert min(t["speed"] for t in approach if t["t"] > onset["t"]) < 0.05
     # the broken-down car stands in the car's lane; the car waits behind it
-    breakdown = drills[2][1]["set_piece"]
-    asked_in = next(t["lane"] for t in ticks if t["t"] == drills[2][0])
+    breakdown = drills[3][1]["set_piece"]
+    asked_in = next(t["lane"] for t in ticks if t["t"] == drills[3][0])
     assert asked_in == f"J5_J10_{breakdown['lane']}"
     last = ticks[-1]
     assert last["lane"] == asked_in and last["speed"] < 0.05 and 2.0 < last["leader_gap"] < 6.0
