@@ -23,11 +23,10 @@ from citydrive.city.set_pieces import (
     StoppedCar,
     amber_follows_green,
 )
+from citydrive.city.snapshot import HAZARD_BIT, STANDING_SPEED
 
 HELD_FOR = 1.0e6
 """How long a held phase lasts unless the set piece ends it [s]."""
-HAZARD_LIGHTS = 4
-"""SUMO's signal bit of the hazard lights (VEH_SIGNAL_BLINKER_EMERGENCY)."""
 
 
 class SetPieceDirector:
@@ -113,7 +112,7 @@ class SetPieceDirector:
             )
             ls.vehicle.setSpeed(vid, 0.0)
             ls.vehicle.setLaneChangeMode(vid, 0)  # standing, it would still move to keep right
-            ls.vehicle.setSignals(vid, HAZARD_LIGHTS)
+            ls.vehicle.setSignals(vid, HAZARD_BIT)
 
         self._call(f"adding the stopped car of set piece {index}", add)
 
@@ -173,10 +172,6 @@ class SetPieceDirector:
         if self._state[index] == "held":
             self._call(f"letting {tls} go", ls.trafficlight.setPhaseDuration, tls, 0.0)
         self._state[index] = "done"
-
-
-STANDING_SPEED = 0.5
-"""Below this the learner stands and an amber set piece is called off [m/s]."""
 
 
 def _amber_after(tls: str, link: int) -> int | None:

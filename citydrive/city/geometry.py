@@ -212,6 +212,15 @@ class RoadGeometry:
         """The junction an edge leads into."""
         return self._edge(edge_id).getToNode().getID()
 
+    def opposite_edge(self, edge_id: str) -> str | None:
+        """The normal edge running the other way between the same two junctions, if any."""
+        edge = self._edge(edge_id)
+        start = edge.getFromNode()
+        for other in edge.getToNode().getOutgoing():
+            if other.getToNode() == start and not other.isSpecial():
+                return other.getID()
+        return None
+
     def incoming_edges(self, junction_id: str) -> tuple[str, ...]:
         """The normal edges that lead into a junction."""
         return tuple(

@@ -21,6 +21,10 @@ off (blinking / no signal, yield), `M` major road, `m` minor road (yield), `=` e
 LINK_DIRECTIONS = "slrLRtT"
 """SUMO link directions: `s` straight, `l`/`r` left/right, `L`/`R` partly left/right,
 `t` turnaround (`T` for left-hand traffic)."""
+HAZARD_BIT = 4
+"""SUMO's signal bit of the hazard lights (VEH_SIGNAL_BLINKER_EMERGENCY)."""
+STANDING_SPEED = 0.5
+"""Below this a vehicle counts as standing [m/s]."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -121,6 +125,11 @@ class NearbyVehicle:
     """[m]"""
     signals: int
     """SUMO signal bits: 0 right indicator, 1 left, 2 hazard, 3 brake light, ..."""
+
+    @property
+    def broken_down(self) -> bool:
+        """Standing with its hazard lights on: an obstruction to pass, not a queue to join."""
+        return self.speed < STANDING_SPEED and bool(self.signals & HAZARD_BIT)
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,8 @@
 """`Autopilot`: drives the lesson route like a careful candidate, through the same engine and
 the same pedals as a person: pure-pursuit steering on the lane centre, throttle, brake,
 clutch and gears; it keeps to limits, stops for red, for amber it can stop for and at stop
-signs, slows at yield lines, keeps a 2 s gap and indicates before turns and lane changes.
+signs, slows at yield lines, keeps a 2 s gap, indicates before turns and lane changes, and
+passes a broken-down car on the other side of the road when it is clear.
 """
 
 from __future__ import annotations
@@ -13,7 +14,9 @@ from typing import Any
 import numpy as np
 
 from citydrive.cars.spec import CarSpec
+from citydrive.drivers import passing
 from citydrive.drivers.misbehaviour import Misbehaviour
+from citydrive.drivers.passing import PassingPlan
 from citydrive.drivers.pedals import PedalWork
 from citydrive.drivers.route_path import RoutePath, RouteProgress
 from citydrive.physics.types import Controls, VehicleState
@@ -110,6 +113,8 @@ class Autopilot:
         self.memory = _Memory()
         self.pedal_work = PedalWork(car, automatic)
         self.progress = progress or RouteProgress(path, car.cg_to_rear_axle)
+        self.passing = PassingPlan(car.length)
+        """Passing a broken-down car on a road with one lane each way."""
 
     def next_controls(self, t: float, state: VehicleState, snapshot: Any) -> Controls:
         """Steer, pedals, gear and indicator for the tick starting at `t` [s]."""
@@ -121,11 +126,14 @@ class Autopilot:
         rear_y = state.y - self.car.cg_to_rear_axle * math.sin(state.heading)
         edge = progress.place  # where on the route, even off its lane
         self._active = {m.name for m in self.misbehaviours if m.active(t, edge)}
+        if "ignore_leader" not in self._active:
+            self.passing.update(snapshot, along, edge in self.path.passable)
         self._move_offset(snapshot, t - self._last_t)
         self._last_t = t
         steer = self._steer(state, rear_x, rear_y, along)
         target = self._target_speed(t, state, snapshot, along)
         indicator = "off" if "no_indicator" in self._active else self._indicator(state, along)
+        indicator = self._passing_indicator(snapshot, indicator)
         if "stop_in_junction" in self._active and snapshot is not None and snapshot.in_junction:
             since = memory.junction_stop_since = memory.junction_stop_since or t
             if t - since < JUNCTION_STOP_TIME:
@@ -137,6 +145,7 @@ class Autopilot:
         emergency = (
             snapshot is not None
             and "ignore_leader" not in self._active
+            and not self._passing_leader(snapshot)
             and _emergency(state, snapshot.leader)
         )
         pedals = self.pedal_work.pedals(t, state, target, emergency)
@@ -155,10 +164,11 @@ class Autopilot:
         )
 
     def _move_offset(self, snapshot: Any, dt: float) -> None:
-        """Move the followed line sideways for the wrong_way, off_road and drift knobs."""
+        """Move the followed line sideways for a pass and the wrong_way, off_road and drift
+        knobs."""
         width = snapshot.lane_width if snapshot is not None and snapshot.lane_width else 3.2
         goal = 0.0
-        if "wrong_way" in self._active:
+        if "wrong_way" in self._active or self._moving_over(snapshot):
             goal = width  # onto the lane of the opposite direction
         elif "off_road" in self._active:
             goal = -(width / 2.0 + OFF_ROAD_BEYOND)
@@ -200,11 +210,11 @@ class Autopilot:
                 self.memory.amber_go = self.memory.cleared_junction = None
             if "tailgate" in self._active:
                 following = _following_speed(v, snapshot.leader, TAILGATE_TIME_GAP, TAILGATE_GAP)
-            elif "ignore_leader" in self._active:
+            elif "ignore_leader" in self._active or self._passing_leader(snapshot):
                 following = math.inf
             else:
                 following = _following_speed(v, snapshot.leader, TIME_GAP, STANDSTILL_GAP)
-            target = min(target, following)
+            target = min(target, following, self._passing_speed(snapshot))
             target = min(target, self._lane_change_speed(snapshot, along))
         return target
 
@@ -250,6 +260,43 @@ class Autopilot:
                     memory.cleared_junction = stop.junction_id  # too late to stop: go on
             return math.sqrt(YIELD_SPEED**2 + 2 * COMFORT_DECELERATION * max(distance, 0.0))
         return math.inf
+
+    def _passing_leader(self, snapshot: Any) -> bool:
+        """True while passing with the obstruction as the leader."""
+        leader = snapshot.leader if snapshot is not None else None
+        return leader is not None and leader.vehicle_id == self.passing.vehicle
+
+    def _moving_over(self, snapshot: Any) -> bool:
+        """While passing, once slowed down near the obstruction (or beside it)."""
+        if not self.passing.active:
+            return False
+        gap = self.passing.gap(snapshot, self.car.length)
+        return gap is None or gap <= passing.SLOW_BY
+
+    def _passing_speed(self, snapshot: Any) -> float:
+        """While passing: down to the passing speed by the obstruction, and slower still
+        while moving out from close behind it [m/s]; no limit otherwise."""
+        if not self.passing.active:
+            return math.inf
+        gap = self.passing.gap(snapshot, self.car.length)
+        if gap is None or gap <= 0.0:
+            return passing.SPEED
+        width = snapshot.lane_width or 3.2
+        if gap < 8.0 and self._offset < 0.6 * width:
+            return passing.PULL_OUT_SPEED
+        room = max(gap - passing.SLOW_BY, 0.0)
+        return math.sqrt(passing.SPEED**2 + 2 * COMFORT_DECELERATION * room)
+
+    def _passing_indicator(self, snapshot: Any, indicator: str) -> str:
+        """Left while moving out for a pass, right while moving back in."""
+        if "no_indicator" in self._active:
+            return indicator
+        width = snapshot.lane_width if snapshot is not None and snapshot.lane_width else 3.2
+        if self.passing.active and self._offset < width - 0.3:
+            return "left"
+        if not self.passing.active and "wrong_way" not in self._active and self._offset > 0.3:
+            return "right"
+        return indicator
 
     def _indicator(self, state: VehicleState, along: float) -> str:
         reach = max(INDICATE_BEFORE, 3.0 * abs(state.speed))

@@ -108,6 +108,13 @@ class RoutePath:
         self.curve_speed = np.sqrt(CORNERING_ACCELERATION / np.maximum(self.curvature, 1e-4))
         """Speed at each point that keeps cornering comfortable [m/s]."""
         self.first_lane = lanes[0][0]
+        self.passable = frozenset(
+            edge
+            for edge in self.edges
+            if len(geometry.edge_lanes(edge)) == 1 and geometry.opposite_edge(edge) is not None
+        )
+        """Route edges with one lane and a lane the other way beside it, where a standing
+        obstruction is passed on the other side of the road."""
 
     def nearest(self, x: float, y: float, hint: int = 0, window: int = 80) -> int:
         """Index of the path point nearest (x, y), searching forward of `hint` first."""

@@ -22,7 +22,8 @@ from citydrive.city.set_pieces import (
 DRILLS = {
     "amber": "the next traffic light turns amber when the car is 3 s from its line",
     "breakdown": "a broken-down car stands in the learner's lane about 80 m ahead "
-    "(roads with two lanes in the learner's direction only, so it can be passed)",
+    "(on a road where it can be passed: two lanes in the learner's direction, or a lane the "
+    "other way)",
     "priority": "a car with priority comes straight across the next junction where the "
     "learner must give way, 6.5 s after the learner is 30 m from the line",
 }
@@ -89,13 +90,13 @@ def _breakdown(snapshot: Any, geometry: Any, route: Sequence[str]) -> StoppedCar
         raise DrillUnavailable("the car is off the lesson route")
     lanes = geometry.edge_lanes(edge)
     position = lane_pos + BREAKDOWN_AHEAD
-    if len(lanes) >= 2 and position <= geometry.edge_length(edge) - BREAKDOWN_EDGE_MARGIN:
+    if _passable(geometry, edge) and position <= geometry.edge_length(edge) - BREAKDOWN_EDGE_MARGIN:
         return StoppedCar(edge, round(position, 2), lanes.index(snapshot.lane_id))
     ahead = route[route.index(edge) + 1 :]
     remaining = geometry.edge_length(edge) - lane_pos
     for following in ahead[:2]:
         length = geometry.edge_length(following)
-        if len(geometry.edge_lanes(following)) >= 2 and length > 2 * BREAKDOWN_EDGE_MARGIN:
+        if _passable(geometry, following) and length > 2 * BREAKDOWN_EDGE_MARGIN:
             position = min(
                 max(BREAKDOWN_AHEAD - remaining, BREAKDOWN_EDGE_MARGIN),
                 length - BREAKDOWN_EDGE_MARGIN,
@@ -103,9 +104,13 @@ def _breakdown(snapshot: Any, geometry: Any, route: Sequence[str]) -> StoppedCar
             return StoppedCar(following, round(position, 2), 0)
         remaining += length
     raise DrillUnavailable(
-        "no road with two lanes in the learner's direction just ahead: a broken-down car "
-        "would block the road"
+        "the road just ahead is one-way with one lane: a broken-down car would block it"
     )
+
+
+def _passable(geometry: Any, edge: str) -> bool:
+    """Two lanes in the learner's direction, or a lane the other way to pass on."""
+    return len(geometry.edge_lanes(edge)) >= 2 or geometry.opposite_edge(edge) is not None
 
 
 def _priority(snapshot: Any, geometry: Any) -> PriorityCar:

@@ -340,8 +340,7 @@ def _route_roads(geometry: RoadGeometry, route: list[str]) -> tuple[str, ...]:
     road is a wrong-way fault, not leaving the route."""
     roads = list(route)
     for edge in route:
-        start = geometry.edge_start_junction(edge)
-        for following, _ in geometry.next_edges(edge):
-            if geometry.edge_end_junction(following) == start and following not in roads:
-                roads.append(following)
+        opposite = geometry.opposite_edge(edge)
+        if opposite is not None and opposite not in roads:
+            roads.append(opposite)
     return tuple(roads)

@@ -9,7 +9,8 @@ from citydrive.rules.base import WindowRule, _Window
 
 
 class WrongWayRule(WindowRule):
-    """Moving against the lane's direction on a normal lane."""
+    """Moving against the lane's direction on a normal lane, except to pass a broken-down
+    vehicle (standing, hazard lights on) on the car's own side of the road."""
 
     rule_id = "wrong_way"
     default_severity = "serious"
@@ -19,9 +20,17 @@ class WrongWayRule(WindowRule):
     """Slower movement is not counted [m/s]."""
     ENTER_AFTER = 1.0
     EXIT_AFTER = 1.0
+    PASSING_AHEAD = 45.0
+    """A broken-down vehicle this far ahead of the car is being passed [m] ..."""
+    PASSING_BEHIND = 30.0
+    """... and still is until the car is this far beyond its front [m] ..."""
+    PASSING_SIDE = (1.0, 7.0)
+    """... when it stands this far to the car's right [m]."""
 
     def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
         if snapshot.lane_id is None or snapshot.in_junction or snapshot.heading_error is None:
+            return False, True, 0.0
+        if self._passing(snapshot):
             return False, True, 0.0
         error = abs(snapshot.heading_error)
         # A car reversing while facing against the lane moves with it: judge the motion.
@@ -31,6 +40,27 @@ class WrongWayRule(WindowRule):
 
     def threshold_value(self, snapshot: Any) -> float:
         return self.HEADING_AGAINST
+
+    def _passing(self, snapshot: Any) -> bool:
+        ego = snapshot.ego
+        cos_h, sin_h = math.cos(ego.heading), math.sin(ego.heading)
+        near, far = self.PASSING_SIDE
+        for other in snapshot.nearby:
+            if not getattr(other, "broken_down", False):
+                continue
+            turn = math.atan2(
+                math.sin(other.heading - ego.heading), math.cos(other.heading - ego.heading)
+            )
+            if abs(turn) > math.radians(30.0):
+                continue
+            dx, dy = other.x - ego.x, other.y - ego.y
+            ahead, right = dx * cos_h + dy * sin_h, dx * sin_h - dy * cos_h
+            if (
+                -(other.length + self.PASSING_BEHIND) < ahead < self.PASSING_AHEAD
+                and near < right < far
+            ):
+                return True
+        return False
 
     def track(self, window: _Window, snapshot: Any) -> None:
         window.context["unit"] = "rad"

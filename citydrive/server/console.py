@@ -22,7 +22,7 @@ HELP = (
     "type a line and press Enter to send it to the candidate; "
     "/note TEXT (log only), /pause, /resume, /end (end the lesson), "
     "/amber (the next light turns amber 3 s before you reach it), "
-    "/breakdown (a broken-down car ahead on a two-lane road), "
+    "/breakdown (a broken-down car ahead), "
     "/priority (a car with priority at the next junction where you give way), /quit, /help"
 )
 

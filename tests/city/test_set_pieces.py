@@ -101,14 +101,20 @@ def _careful(tmp_path: Path, spec):
     return violations, read_log(tmp_path).ticks
 
 
-def test_the_careful_autopilot_waits_behind_a_stopped_car(tmp_path):
+def test_the_careful_autopilot_passes_a_broken_down_car_on_the_other_side(tmp_path):
     spec = find_lesson("first-drive").with_overrides(duration=130.0, traffic_vph=0.0)
     spec = dataclasses.replace(spec, set_pieces=(StoppedCar("J2_J5", 100.0),))
     violations, ticks = _careful(tmp_path, spec)
-    assert violations == []
-    last = ticks[-1]
-    assert last["edge"] == "J2_J5" and last["speed"] < 0.05, "it waits behind the car"
-    assert 2.0 < last["leader_gap"] < 6.0
+    assert violations == [], "passing a broken-down car is no wrong-way driving"
+    over = [t for t in ticks if t["lane"] == "J5_J2_0"]
+    assert over, "it moved over onto the other side of the road"
+    assert max(t["speed"] for t in over) < 35 / 3.6, "and passed slowly"
+    before = [t for t in ticks if t["t"] < over[0]["t"] and t["t"] > over[0]["t"] - 1.0]
+    after = [t for t in ticks if over[-1]["t"] - 1.0 < t["t"] <= over[-1]["t"]]
+    assert {t["indicator"] for t in before} == {"left"} and "right" in {
+        t["indicator"] for t in after
+    }
+    assert ticks[-1]["edge"] not in ("J2_J5", "J5_J2") or ticks[-1]["lane_pos"] > 130.0
 
 
 def test_the_careful_autopilot_handles_the_junction_decisions_lesson(tmp_path):
@@ -191,13 +197,14 @@ def test_not_a_number_is_not_a_distance():
 
 
 def test_an_amber_piece_lets_the_signal_go_when_the_learner_is_held_up(tmp_path):
-    """A broken-down car 100 m before J11 holds the learner up inside the amber piece's
-    range: the signal is let go and runs its plan again while the car waits."""
+    """A broken-down car 18 m before J11, too near the junction to pass, holds the learner up
+    inside the amber piece's range: the signal is let go and runs its plan again while the
+    car waits."""
     spec = find_lesson("signals-and-stops").with_overrides(duration=200.0, traffic_vph=0.0)
-    pieces = (StoppedCar("J14_J11", 478.0), AmberOnApproach("J11", time_to_line=3.0))
+    pieces = (StoppedCar("J14_J11", 560.0), AmberOnApproach("J11", time_to_line=3.0))
     violations, ticks = _careful(tmp_path, dataclasses.replace(spec, set_pieces=pieces))
     assert violations == []
     waiting = [t for t in ticks if t["edge"] == "J14_J11" and t["speed"] < 0.05 and t["t"] > 100]
-    assert waiting and 95.0 < waiting[-1]["stop"][0] < 110.0, "it waits behind the car"
+    assert waiting and 20.0 < waiting[-1]["stop"][0] < 35.0, "it waits behind the car"
     seen = {t["stop"][1] for t in waiting}
     assert {"G", "y", "r"} <= seen, f"the signal runs its plan again, saw {seen}"

@@ -1,5 +1,5 @@
 """Drills an instructor asks for during a lesson: where `plan_drill` puts them (real network,
-hand-made snapshots), and on real SUMO a lesson that gets a refused breakdown, an amber at
+hand-made snapshots), and on real SUMO a lesson that gets a refused amber, an amber at
 J11, a car with priority at J5 and a broken-down car on Centre Avenue, all in its log,
 driven without a fault."""
 
@@ -96,20 +96,20 @@ def test_a_priority_car_comes_from_the_left_on_the_road_with_priority(geometry):
 
 
 @pytest.mark.parametrize(
-    ("kind", "snapshot", "why"),
+    ("kind", "snapshot", "why", "route"),
     [
-        ("priority", _snapshot("J6_J5", stop=_give_way(state="M")), "has priority"),
-        ("priority", _snapshot("J6_J5", stop=_give_way(distance=20.0)), "ask 40-250 m"),
-        ("priority", _snapshot("J6_J5"), "has priority"),
-        ("breakdown", _snapshot("J14_J11"), "two lanes"),
-        ("breakdown", _snapshot(":J10_2", in_junction=True), "in a junction"),
-        ("breakdown", _snapshot("J9_J10"), "off the lesson route"),
-        ("meteor", _snapshot(), "unknown drill"),
+        ("priority", _snapshot("J6_J5", stop=_give_way(state="M")), "has priority", ROUTE),
+        ("priority", _snapshot("J6_J5", stop=_give_way(distance=20.0)), "ask 40-250 m", ROUTE),
+        ("priority", _snapshot("J6_J5"), "has priority", ROUTE),
+        ("breakdown", _snapshot("J11_J6"), "one-way with one lane", ("J11_J6",)),
+        ("breakdown", _snapshot(":J10_2", in_junction=True), "in a junction", ROUTE),
+        ("breakdown", _snapshot("J9_J10"), "off the lesson route", ROUTE),
+        ("meteor", _snapshot(), "unknown drill", ROUTE),
     ],
 )
-def test_a_drill_that_cannot_be_placed_says_why(geometry, kind, snapshot, why):
+def test_a_drill_that_cannot_be_placed_says_why(geometry, kind, snapshot, why, route):
     with pytest.raises(DrillUnavailable, match=why):
-        plan_drill(kind, snapshot, geometry, ROUTE)
+        plan_drill(kind, snapshot, geometry, route)
 
 
 def test_the_console_and_the_protocol_ask_for_drills():
@@ -123,7 +123,7 @@ def test_the_console_and_the_protocol_ask_for_drills():
 
 
 class _Instructor:
-    """Asks for a breakdown on the single-lane road at 30 s (refused), an amber at 85 s, a
+    """Asks for an amber at 30 s (refused: no light near yet) and again at 85 s, a
     car with priority 130 m before J5, and a breakdown once the car is on Centre Avenue
     (J5_J10, two lanes), in the car's lane."""
 
@@ -143,8 +143,7 @@ class _Instructor:
 
     def lesson_tick(self, tick):
         if tick.t in (30.0, 85.0):
-            kind = "breakdown" if tick.t == 30.0 else "amber"
-            self.control.request_drill(DrillRequest(kind, "examiner"))
+            self.control.request_drill(DrillRequest("amber", "examiner"))
         stop = tick.snapshot.next_stop
         if tick.snapshot.edge_id == "J6_J5" and stop and stop.distance < 130 and not self.asked_j5:
             self.asked_j5 = True
@@ -163,12 +162,13 @@ def test_drills_asked_during_a_lesson_are_placed_logged_and_driven(tmp_path):
     drills = [(t["t"], e) for t in ticks for e in t["events"] if e["type"] == "drill"]
     notes = [e["text"] for t in ticks for e in t["events"] if e["type"] == "note"]
     assert [(e["kind"], e["placed"]) for _, e in drills] == [
-        ("breakdown", False),
+        ("amber", False),
         ("amber", True),
         ("priority", True),
         ("breakdown", True),
     ]
-    assert "two lanes" in drills[0][1]["why"] and notes[0].startswith("drill breakdown not placed")
+    assert "no traffic light" in drills[0][1]["why"]
+    assert notes[0].startswith("drill amber not placed")
     assert drills[1][1]["set_piece"]["junction"] == "J11" and drills[1][0] == 85.1
     assert drills[2][1]["set_piece"]["route"] == ["J10_J5", "J5_J2"]
     at_j5 = [t for t in ticks if t["edge"] == "J6_J5" and t["stop"] and t["stop"][0] < 5.0]

@@ -7,6 +7,7 @@ import math
 import pytest
 from rule_snapshots import drive, entry, in_junction, leader, leaving, snap, stop, vehicle
 
+from citydrive.city.snapshot import NearbyVehicle
 from citydrive.physics import Controls
 from citydrive.rules.base import LessonFacts
 from citydrive.rules.collision import CollisionRule
@@ -123,6 +124,21 @@ def test_wrong_way_but_not_reversing():
     # Facing against the lane while reversing means moving with the lane: no fault.
     reversing = [snap(0.1 * (i + 1), -2.0, heading_error=math.pi) for i in range(40)]
     assert drive(WrongWayRule(FACTS), reversing) == []
+
+
+def test_passing_a_broken_down_car_on_the_other_side_is_not_wrong_way():
+    """The car (heading east, x = 8 t) on the opposite lane passes a car standing 3.2 m to its
+    right at x = 30: no fault with the hazard lights on, a fault without them."""
+
+    def passing(signals: int) -> list:
+        standing = NearbyVehicle("bd1", 30.0, -3.2, 0.0, 0.0, 4.5, 1.8, signals)
+        return [
+            snap(0.1 * (i + 1), 8.0, x=0.8 * (i + 1), heading_error=math.pi, nearby=(standing,))
+            for i in range(60)
+        ]
+
+    assert drive(WrongWayRule(FACTS), passing(signals=4)) == []  # hazard lights
+    assert len(drive(WrongWayRule(FACTS), passing(signals=0))) == 1
 
 
 def test_following_distance_needs_a_close_leader_for_long():

@@ -163,13 +163,13 @@ def test_a_drill_asked_by_a_client_is_placed_and_its_outcome_comes_back(tmp_path
     server, control = serve()
     client = RawClient(server.address[1], b"JSON\n")
     client.wait_for("hello")
-    client.send(b'{"cmd": "drill", "kind": "breakdown"}\n')
+    client.send(b'{"cmd": "drill", "kind": "amber"}\n')
     client.send(b'{"cmd": "drill", "kind": "volcano"}\n')
     wait_until(lambda: client.json_lines("ack") and client.json_lines("error"))
     assert "kind" in client.json_lines("error")[0]["error"]
     _, log = run_with(short_lesson(3.0), tmp_path, server, control)
     drills = [e for tick in log.ticks for e in tick["events"] if e["type"] == "drill"]
-    assert [(d["kind"], d["placed"]) for d in drills] == [("breakdown", False)]
+    assert [(d["kind"], d["placed"]) for d in drills] == [("amber", False)]
     assert drills[0]["from"].startswith("client:127.0.0.1:")
     notes = [m for tick in client.json_lines("tick") for m in tick["messages"] if m["note"]]
     assert notes and notes[0]["from"] == "citydrive" and "not placed" in notes[0]["text"]
