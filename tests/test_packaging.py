@@ -25,3 +25,22 @@ def test_every_subpackage_is_listed_in_pyproject():
 def test_data_folders_are_the_repository_folders_in_a_checkout():
     assert data_folder("cars") == ROOT / "cars"
     assert (data_folder("networks") / "artificial-city" / "artificial-city.net.xml").is_file()
+
+
+def test_citydrive_as_imported_from_elsewhere_finds_its_cars_and_lessons(tmp_path):
+    """Run from a folder outside the checkout, Python imports the installed citydrive (in CI
+    a plain, not editable, install): it must find the six cars and the shipped lessons."""
+    import subprocess
+    import sys
+
+    probe = (
+        "import citydrive; from citydrive.cars import load_cars; "
+        "from citydrive.lesson.catalogue import lesson_files; "
+        "print(citydrive.__file__, len(load_cars()), len(lesson_files()))"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", probe], cwd=tmp_path, capture_output=True, text=True, timeout=60
+    )
+    assert done.returncode == 0, done.stderr
+    where, cars, lessons = done.stdout.split()
+    assert (int(cars), int(lessons) >= 4) == (6, True), where

@@ -151,9 +151,16 @@ def load_car(name_or_path: str | Path, directory: Path | None = None) -> CarSpec
 
 
 def load_cars(directory: Path | None = None) -> list[CarSpec]:
-    """Load every car file of `directory` (default: the shipped cars), sorted by name."""
+    """Load every car file of `directory` (default: the shipped cars), sorted by name.
+
+    Raises:
+        CarFileError: the folder holds no car file.
+    """
     folder = directory or cars_directory()
-    return [load_car(folder / f"{name}.yaml") for name in car_names(folder)]
+    names = car_names(folder)
+    if not names:
+        raise CarFileError(folder, None, "a folder with car files (*.yaml)")
+    return [load_car(folder / f"{name}.yaml") for name in names]
 
 
 def parse_car(document: Any, path: Path) -> CarSpec:
