@@ -226,12 +226,13 @@ class City:
         costs.snapshot += done - stepped
         return snapshot
 
-    def add_set_piece(self, piece: SetPiece) -> str:
+    def add_set_piece(self, piece: SetPiece) -> str | None:
         """Add a set piece while the lesson runs (an instructor's drill); returns the SUMO id
-        of the car it puts in.
+        of the car it puts in at once (None for a piece that waits for its trigger).
 
         Raises:
-            CityError: the city is not running, or the piece does not fit the network.
+            CityError: the city is not running, the piece does not fit the network, or it
+                clashes with one already there.
         """
         if self._director is None or not self.running:
             raise CityError("the city is not running; call start() first")

@@ -45,35 +45,48 @@ class SetPieceDirector:
     def __init__(
         self, pieces: Sequence[SetPiece], geometry: RoadGeometry, call: Callable[..., Any]
     ):
-        for piece in pieces:
-            check_set_piece(piece, geometry)
         self.geometry = geometry
         self._call = call
-        self._pieces = list(pieces)
-        self._state = ["waiting"] * len(self._pieces)
+        self._pieces: list[SetPiece] = []
+        self._state: list[str] = []
         """Per piece: waiting, hurrying (an amber piece moving its signal on to the learner's
         green), held (holding that green) or done."""
+        for piece in pieces:
+            self._take(piece)
 
-    def add(self, piece: SetPiece) -> str:
+    def add(self, piece: SetPiece) -> str | None:
         """Add a set piece to the running lesson (a standing car enters with the next step;
-        the others wait for their trigger); returns the id of the car it puts in."""
+        the others wait for their trigger); returns the id of the car it puts in at once,
+        None for the others.
+
+        Raises:
+            CityError: the piece does not fit the network, or clashes with one already there
+                (a second amber for the same signal, a second car on the same spot).
+        """
+        index = self._take(piece)
+        if not isinstance(piece, StoppedCar):
+            return None
+        self._add_stopped_car(index, piece)
+        self._state[index] = "done"
+        return self.vehicle_id(index)
+
+    def _take(self, piece: SetPiece) -> int:
         check_set_piece(piece, self.geometry)
+        for other, state in zip(self._pieces, self._state, strict=True):
+            if _clash(piece, other, state):
+                raise CityError(f"set piece {piece.kind}: one like it is already there")
         self._pieces.append(piece)
         self._state.append("waiting")
-        index = len(self._pieces) - 1
-        if isinstance(piece, StoppedCar):
-            self._add_stopped_car(index, piece)
-            self._state[index] = "done"
-        return self.vehicle_id(index)
+        return len(self._pieces) - 1
 
     def vehicle_id(self, index: int) -> str:
         """The SUMO id of the car set piece `index` puts in."""
         return f"set_piece_{index}_{self._pieces[index].kind}"
 
     def begin(self) -> None:
-        """Add the standing cars (they enter with the next step)."""
+        """Add the standing cars of the lesson (they enter with the next step)."""
         for index, piece in enumerate(self._pieces):
-            if isinstance(piece, StoppedCar):
+            if isinstance(piece, StoppedCar) and self._state[index] == "waiting":
                 self._add_stopped_car(index, piece)
                 self._state[index] = "done"
 
@@ -160,18 +173,28 @@ class SetPieceDirector:
             state = self._state[index] = "held"
         if signal.distance / speed <= piece.time_to_line:
             amber = self._call(f"reading the plan of {tls}", _amber_after, tls, signal.link_index)
-            if amber is None:
-                raise CityError(
-                    f"set piece {index} ({piece.kind}): the signal plan of '{tls}' has no "
-                    f"amber after this green for link {signal.link_index}"
-                )
-            self._call(f"turning {tls} amber", _set_phase, tls, amber, piece.amber_duration)
+            if amber is not None:  # None: no longer green (checked against the plan before)
+                self._call(f"turning {tls} amber", _set_phase, tls, amber, piece.amber_duration)
             self._state[index] = "done"
 
     def _let_go(self, index: int, tls: str) -> None:
         if self._state[index] == "held":
             self._call(f"letting {tls} go", ls.trafficlight.setPhaseDuration, tls, 0.0)
         self._state[index] = "done"
+
+
+CLASH_DISTANCE = 10.0
+"""Two standing cars closer than this on one lane clash [m]."""
+
+
+def _clash(piece: SetPiece, other: SetPiece, state: str) -> bool:
+    """Whether `piece` cannot go beside `other` (in `state`)."""
+    if isinstance(piece, AmberOnApproach) and isinstance(other, AmberOnApproach):
+        return state != "done" and piece.junction == other.junction
+    if isinstance(piece, StoppedCar) and isinstance(other, StoppedCar):
+        same_lane = (piece.edge, piece.lane) == (other.edge, other.lane)
+        return same_lane and abs(piece.position - other.position) < CLASH_DISTANCE
+    return False
 
 
 def _amber_after(tls: str, link: int) -> int | None:

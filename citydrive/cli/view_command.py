@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from collections import deque
 from pathlib import Path
 
 from citydrive.cli.server_commands import add_connect_arguments, connect
@@ -74,20 +75,26 @@ class StreamPace:
     """How fast a served lesson runs, from when its ticks arrive: the simulated time since
     the last tick, for in-between frames (a served lesson may run at any `--speed`)."""
 
+    WINDOW = 10
+    """Ticks the pace is measured over."""
+
     def __init__(self) -> None:
-        self._last: tuple[float, float] | None = None
+        self._arrivals: deque[tuple[float, float]] = deque(maxlen=self.WINDOW)
         self.speed = 1.0
-        """Simulated seconds per wall second, from the last two ticks (1 until known)."""
+        """Simulated seconds per wall second over the last ticks (1 until known)."""
 
     def tick(self, t: float, wall: float) -> None:
         """A tick of lesson time `t` [s] arrived at wall time `wall` [s]."""
-        if self._last is not None and wall > self._last[1] and t > self._last[0]:
-            self.speed = min(max((t - self._last[0]) / (wall - self._last[1]), 0.1), 50.0)
-        self._last = (t, wall)
+        if self._arrivals and t < self._arrivals[-1][0]:
+            self._arrivals.clear()  # a new lesson, or time went back
+        self._arrivals.append((t, wall))
+        (t0, wall0), (t1, wall1) = self._arrivals[0], self._arrivals[-1]
+        if wall1 > wall0 and t1 > t0:
+            self.speed = min(max((t1 - t0) / (wall1 - wall0), 0.1), 50.0)
 
     def since(self, wall: float) -> float:
         """Simulated time since the last tick at wall time `wall` [s]."""
-        return 0.0 if self._last is None else (wall - self._last[1]) * self.speed
+        return 0.0 if not self._arrivals else (wall - self._arrivals[-1][1]) * self.speed
 
 
 def _finish(viewer, screenshot: Path | None, feed) -> int:

@@ -126,8 +126,7 @@ class Autopilot:
         rear_y = state.y - self.car.cg_to_rear_axle * math.sin(state.heading)
         edge = progress.place  # where on the route, even off its lane
         self._active = {m.name for m in self.misbehaviours if m.active(t, edge)}
-        if "ignore_leader" not in self._active:
-            self.passing.update(snapshot, along, edge in self.path.passable)
+        self.passing.update(snapshot, along, *self._passing_room(snapshot, edge, along))
         self._move_offset(snapshot, t - self._last_t)
         self._last_t = t
         steer = self._steer(state, rear_x, rear_y, along)
@@ -260,6 +259,16 @@ class Autopilot:
                     memory.cleared_junction = stop.junction_id  # too late to stop: go on
             return math.sqrt(YIELD_SPEED**2 + 2 * COMFORT_DECELERATION * max(distance, 0.0))
         return math.inf
+
+    def _passing_room(self, snapshot: Any, edge: str, along: float) -> tuple[bool, float]:
+        """Whether a pass may start here (not with the ignore_leader knob), and the room for
+        it: to the next stop line or the route's end [m]."""
+        if snapshot is None or "ignore_leader" in self._active:
+            return False, 0.0
+        on_passable = edge in self.path.passable and snapshot.edge_id in self.path.passable
+        stop = snapshot.next_stop
+        room = self.path.length - along
+        return on_passable, room if stop is None else min(room, stop.distance)
 
     def _passing_leader(self, snapshot: Any) -> bool:
         """True while passing with the obstruction as the leader."""

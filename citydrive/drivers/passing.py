@@ -23,7 +23,13 @@ ONCOMING_RANGE = 250.0
 SLOW_BY = 15.0
 """The car is down to `SPEED` this far before the obstruction, and moves out from there [m]."""
 JUNCTION_CLEAR = 30.0
-"""No pass that would end closer than this to the next stop line [m]."""
+"""No pass that would end closer than this to the next stop line or the route's end [m]."""
+
+
+def passable_road(geometry: Any, edge: str) -> bool:
+    """A road with one lane and a lane the other way beside it: an obstruction on it is
+    passed on the other side."""
+    return len(geometry.edge_lanes(edge)) == 1 and geometry.opposite_edge(edge) is not None
 
 
 class PassingPlan:
@@ -41,23 +47,23 @@ class PassingPlan:
         """True while passing."""
         return self.vehicle is not None
 
-    def update(self, snapshot: Any, along: float, passable: bool) -> None:
-        """Start a pass when an obstruction is close ahead on a `passable` road and the other
-        side is clear, or end it once the car is `BACK_BEYOND` past it."""
+    def update(self, snapshot: Any, along: float, passable: bool, room: float) -> None:
+        """Start a pass when an obstruction is close ahead on a `passable` road, the other
+        side is clear and `room` [m] (to the next stop line or the route's end) allows it;
+        end it once the car is `BACK_BEYOND` past the obstruction."""
         if self.vehicle is not None:
             if along >= self.until:
                 self.vehicle = None
             return
-        if snapshot is None or not passable:
+        if snapshot is None or not passable or snapshot.in_junction:
             return
         obstruction = obstruction_ahead(snapshot)
         if obstruction is None:
             return
         vehicle, gap = obstruction
         reach = gap + vehicle.length + self.car_length + BACK_BEYOND
-        stop = snapshot.next_stop
-        if stop is not None and stop.distance < reach + JUNCTION_CLEAR:
-            return  # too near a junction to pass: wait
+        if room < reach + JUNCTION_CLEAR:
+            return  # too near a junction, or the end: wait
         if oncoming_clear(snapshot, reach):
             self.vehicle = vehicle.id
             self.until = along + reach

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from citydrive.city.geometry import RoadGeometry
+from citydrive.drivers.passing import passable_road
 
 POINT_SPACING = 1.0
 """Distance between path points [m]."""
@@ -108,11 +109,7 @@ class RoutePath:
         self.curve_speed = np.sqrt(CORNERING_ACCELERATION / np.maximum(self.curvature, 1e-4))
         """Speed at each point that keeps cornering comfortable [m/s]."""
         self.first_lane = lanes[0][0]
-        self.passable = frozenset(
-            edge
-            for edge in self.edges
-            if len(geometry.edge_lanes(edge)) == 1 and geometry.opposite_edge(edge) is not None
-        )
+        self.passable = frozenset(edge for edge in self.edges if passable_road(geometry, edge))
         """Route edges with one lane and a lane the other way beside it, where a standing
         obstruction is passed on the other side of the road."""
 

@@ -149,6 +149,6 @@ class Pacer:
                     return
                 between((now - began) * self.speed)
                 after = time.perf_counter()
-                self._between_cost = after - now
+                self._between_cost = min(after - now, frame_time)  # one slow frame: not forever
                 next_frame = max(next_frame + frame_time, after)
             time.sleep(max(min(due, next_frame) - time.perf_counter(), 0.0))

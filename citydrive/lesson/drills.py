@@ -18,12 +18,12 @@ from citydrive.city.set_pieces import (
     StoppedCar,
     amber_follows_green,
 )
+from citydrive.drivers.passing import passable_road
 
 DRILLS = {
     "amber": "the next traffic light turns amber when the car is 3 s from its line",
-    "breakdown": "a broken-down car stands in the learner's lane about 80 m ahead "
-    "(on a road where it can be passed: two lanes in the learner's direction, or a lane the "
-    "other way)",
+    "breakdown": "a broken-down car stands in the learner's lane about 80 m ahead, or early "
+    "on the next road (one with one lane each way, where it is passed on the other side)",
     "priority": "a car with priority comes straight across the next junction where the "
     "learner must give way, 6.5 s after the learner is 30 m from the line",
 }
@@ -32,12 +32,16 @@ DRILL_SOURCE = "citydrive"
 """Who the notes about placed drills come from."""
 AMBER_TIME_TO_LINE = 3.0
 """The amber drill's light turns amber this long before the car reaches the line [s]."""
+AMBER_NOTICE = 1.0
+"""The amber drill is refused when the car is less than this longer from the light [s]."""
 AMBER_RANGE = 250.0
 """The amber drill needs a traffic light this close along the route [m]."""
 BREAKDOWN_AHEAD = 80.0
 """How far ahead of the learner's front the broken-down car stands [m]."""
-BREAKDOWN_EDGE_MARGIN = 15.0
-"""The broken-down car keeps this far from either end of its edge [m]."""
+BREAKDOWN_START_MARGIN = 40.0
+"""The broken-down car stands at least this far from the start of its road [m] ..."""
+BREAKDOWN_END_MARGIN = 100.0
+"""... and this far from its end, so it can be passed before the junction [m]."""
 PRIORITY_TRIGGER = 30.0
 """The priority drill's car is put in when the learner is this far from the line [m]..."""
 PRIORITY_ARRIVAL = 6.5
@@ -75,6 +79,8 @@ def _amber(snapshot: Any, geometry: Any) -> AmberOnApproach:
         raise DrillUnavailable(f"no traffic light within {AMBER_RANGE:.0f} m on the route")
     if signal.distance <= HOLD_DISTANCE and signal.state not in GREEN:
         raise DrillUnavailable(f"the light at {signal.tls_id} ahead is not green")
+    if signal.distance < (AMBER_TIME_TO_LINE + AMBER_NOTICE) * max(snapshot.ego.speed, 0.0):
+        raise DrillUnavailable(f"the light at {signal.tls_id} is too close: ask earlier")
     if not amber_follows_green(geometry.signal_plan(signal.tls_id), signal.link_index):
         raise DrillUnavailable(f"the light at {signal.tls_id} never shows amber for this lane")
     return AmberOnApproach(signal.tls_id, AMBER_TIME_TO_LINE)
@@ -88,29 +94,26 @@ def _breakdown(snapshot: Any, geometry: Any, route: Sequence[str]) -> StoppedCar
         raise DrillUnavailable("the car is in a junction: ask again once it is through")
     if edge not in route:
         raise DrillUnavailable("the car is off the lesson route")
-    lanes = geometry.edge_lanes(edge)
     position = lane_pos + BREAKDOWN_AHEAD
-    if _passable(geometry, edge) and position <= geometry.edge_length(edge) - BREAKDOWN_EDGE_MARGIN:
-        return StoppedCar(edge, round(position, 2), lanes.index(snapshot.lane_id))
-    ahead = route[route.index(edge) + 1 :]
+    if _fits(geometry, edge, position):
+        return StoppedCar(
+            edge, round(position, 2), geometry.edge_lanes(edge).index(snapshot.lane_id)
+        )
+    following = route[route.index(edge) + 1 : route.index(edge) + 2]
     remaining = geometry.edge_length(edge) - lane_pos
-    for following in ahead[:2]:
-        length = geometry.edge_length(following)
-        if _passable(geometry, following) and length > 2 * BREAKDOWN_EDGE_MARGIN:
-            position = min(
-                max(BREAKDOWN_AHEAD - remaining, BREAKDOWN_EDGE_MARGIN),
-                length - BREAKDOWN_EDGE_MARGIN,
-            )
-            return StoppedCar(following, round(position, 2), 0)
-        remaining += length
+    position = max(BREAKDOWN_AHEAD - remaining, BREAKDOWN_START_MARGIN)
+    if following and _fits(geometry, following[0], position):
+        return StoppedCar(following[0], round(position, 2), 0)
     raise DrillUnavailable(
-        "the road just ahead is one-way with one lane: a broken-down car would block it"
+        "no road just ahead where a broken-down car can be passed (one lane each way, "
+        f"{BREAKDOWN_END_MARGIN:.0f} m clear of the next junction)"
     )
 
 
-def _passable(geometry: Any, edge: str) -> bool:
-    """Two lanes in the learner's direction, or a lane the other way to pass on."""
-    return len(geometry.edge_lanes(edge)) >= 2 or geometry.opposite_edge(edge) is not None
+def _fits(geometry: Any, edge: str, position: float) -> bool:
+    """A broken-down car can stand at `position` on `edge` and be passed before the junction."""
+    end = geometry.edge_length(edge) - BREAKDOWN_END_MARGIN
+    return passable_road(geometry, edge) and BREAKDOWN_START_MARGIN <= position <= end
 
 
 def _priority(snapshot: Any, geometry: Any) -> PriorityCar:

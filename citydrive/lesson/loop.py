@@ -18,6 +18,7 @@ from citydrive.city.set_pieces import describe_set_piece, set_piece_document
 from citydrive.drivers.autopilot import Autopilot
 from citydrive.drivers.base import ControlSource
 from citydrive.drivers.misbehaviour import parse_knob, wrong_turn_route
+from citydrive.drivers.passing import passable_road
 from citydrive.drivers.route_path import RoutePath, RouteProgress
 from citydrive.drivers.script import ScriptSource
 from citydrive.lesson.control import DrillRequest, InstructorMessage, LessonControl, Pacer
@@ -117,7 +118,9 @@ def run_lesson(
     control = control or LessonControl()
     write_json(out_dir / "lesson.json", {**spec.to_document(), "route_edges": route})
     profile = load_profile(spec.profile)
-    book = RuleBook(profile, LessonFacts(car.length, car.width, _route_roads(geometry, route)))
+    roads = _route_roads(geometry, route)
+    passable = frozenset(road for road in roads if passable_road(geometry, road))
+    book = RuleBook(profile, LessonFacts(car.length, car.width, roads, passable))
     log = LessonLog(out_dir)
     log.header(
         {
@@ -206,8 +209,18 @@ def run_lesson(
     except CityError as error:
         reason = f"the simulation failed: {error}"
     finally:
-        # Messages sent after the last tick (say, just before "end") still reach the log.
-        late = message_events(control.take_messages())
+        # Messages and drills sent after the last tick (say, just before "end") still reach
+        # the log.
+        late = message_events(control.take_messages()) + [
+            {
+                "type": "drill",
+                "kind": r.kind,
+                "from": r.source,
+                "placed": False,
+                "why": "the lesson ended",
+            }
+            for r in control.take_drills()
+        ]
         log.end(
             {"t": t, "reason": reason, "completed": completed, **({"events": late} if late else {})}
         )
@@ -292,8 +305,11 @@ def _place_drills(
             event.update(placed=False, why=str(why))
             text = f"drill {request.kind} not placed: {why}"
         else:
-            event.update(placed=True, set_piece=set_piece_document(piece), vehicle=vehicle)
+            event.update(placed=True, set_piece=set_piece_document(piece))
+            if vehicle is not None:
+                event["vehicle"] = vehicle
             text = f"drill {request.kind}: {describe_set_piece(piece)}"
+        text = f"{text} (asked by {request.source})"
         placed.append((InstructorMessage(text, source=DRILL_SOURCE, note=True), event))
     return placed
 

@@ -23,6 +23,10 @@ class LessonFacts:
     car_width: float
     """[m]"""
     route_edges: tuple[str, ...] = ()
+    """The route's roads, both ways."""
+    passable_roads: frozenset[str] = frozenset()
+    """Those of them with one lane each way, where a broken-down car is passed on the other
+    side."""
 
 
 @dataclass(frozen=True)

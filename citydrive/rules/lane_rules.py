@@ -24,8 +24,9 @@ class WrongWayRule(WindowRule):
     """A broken-down vehicle this far ahead of the car is being passed [m] ..."""
     PASSING_BEHIND = 30.0
     """... and still is until the car is this far beyond its front [m] ..."""
-    PASSING_SIDE = (1.0, 7.0)
-    """... when it stands this far to the car's right [m]."""
+    PASSING_SIDE = (1.0, 1.6)
+    """... when it stands this far to the car's right [m, m per m of lane width], and the car
+    is on a road with one lane each way (`LessonFacts.passable_roads`)."""
 
     def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
         if snapshot.lane_id is None or snapshot.in_junction or snapshot.heading_error is None:
@@ -42,9 +43,11 @@ class WrongWayRule(WindowRule):
         return self.HEADING_AGAINST
 
     def _passing(self, snapshot: Any) -> bool:
+        if snapshot.edge_id not in self.facts.passable_roads:
+            return False
         ego = snapshot.ego
         cos_h, sin_h = math.cos(ego.heading), math.sin(ego.heading)
-        near, far = self.PASSING_SIDE
+        near, far = self.PASSING_SIDE[0], self.PASSING_SIDE[1] * (snapshot.lane_width or 3.2)
         for other in snapshot.nearby:
             if not getattr(other, "broken_down", False):
                 continue

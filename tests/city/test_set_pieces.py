@@ -208,3 +208,17 @@ def test_an_amber_piece_lets_the_signal_go_when_the_learner_is_held_up(tmp_path)
     assert waiting and 20.0 < waiting[-1]["stop"][0] < 35.0, "it waits behind the car"
     seen = {t["stop"][1] for t in waiting}
     assert {"G", "y", "r"} <= seen, f"the signal runs its plan again, saw {seen}"
+
+
+def test_a_second_piece_like_one_already_there_is_refused():
+    route = ["J17_J14", "J14_J11", "J11_J6"]
+    amber = AmberOnApproach("J11", time_to_line=3.0)
+    city = City(NET_FILE, 2, 0.0, load_car("civic"), route, set_pieces=(amber,))
+    with city:
+        city.start()
+        with pytest.raises(CityError, match="already there"):
+            city.add_set_piece(AmberOnApproach("J11", time_to_line=2.0))
+        assert city.add_set_piece(StoppedCar("J17_J14", 300.0)) == "set_piece_1_stopped_car"
+        with pytest.raises(CityError, match="already there"):
+            city.add_set_piece(StoppedCar("J17_J14", 305.0))
+        assert city.add_set_piece(StoppedCar("J17_J14", 320.0)) is not None

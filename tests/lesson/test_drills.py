@@ -1,7 +1,7 @@
 """Drills an instructor asks for during a lesson: where `plan_drill` puts them (real network,
-hand-made snapshots), and on real SUMO a lesson that gets a refused amber, an amber at
-J11, a car with priority at J5 and a broken-down car on Centre Avenue, all in its log,
-driven without a fault."""
+hand-made snapshots), and on real SUMO a lesson that gets a broken-down car (passed), a
+refused amber, an amber at J11, a car with priority at J5 and a refused breakdown, all in
+its log, driven without a fault."""
 
 from __future__ import annotations
 
@@ -19,6 +19,7 @@ from citydrive.lesson.control import DrillRequest, LessonControl
 from citydrive.lesson.drills import (
     AMBER_TIME_TO_LINE,
     BREAKDOWN_AHEAD,
+    BREAKDOWN_START_MARGIN,
     PRIORITY_ARRIVAL,
     PRIORITY_TRIGGER,
     DrillUnavailable,
@@ -41,6 +42,7 @@ def geometry():
 def _snapshot(edge="J5_J10", lane_pos=20.0, lane=None, in_junction=False, signal=None, stop=None):
     lane = lane if lane is not None else f"{edge}_0"
     return SimpleNamespace(
+        ego=SimpleNamespace(speed=10.0),
         edge_id=edge,
         lane_id=lane,
         lane_pos=lane_pos,
@@ -82,11 +84,11 @@ def test_amber_is_refused_without_a_green_light_near(geometry, snapshot, why):
         plan_drill("amber", snapshot, geometry, ROUTE)
 
 
-def test_a_breakdown_stands_ahead_in_the_learners_lane_on_a_two_lane_road(geometry):
-    piece = plan_drill("breakdown", _snapshot(lane="J5_J10_1"), geometry, ROUTE)
-    assert piece == StoppedCar("J5_J10", 20.0 + BREAKDOWN_AHEAD, 1)
-    near_end = plan_drill("breakdown", _snapshot(lane_pos=350.0), geometry, ROUTE)
-    assert near_end.edge == "J10_J11" and near_end.lane == 0, "on the next road of the route"
+def test_a_breakdown_stands_ahead_on_a_road_with_one_lane_each_way(geometry):
+    piece = plan_drill("breakdown", _snapshot("J17_J14"), geometry, ROUTE)
+    assert piece == StoppedCar("J17_J14", 20.0 + BREAKDOWN_AHEAD, 0)
+    near_end = plan_drill("breakdown", _snapshot("J17_J14", lane_pos=450.0), geometry, ROUTE)
+    assert near_end == StoppedCar("J14_J11", BREAKDOWN_START_MARGIN, 0), "early on the next road"
 
 
 def test_a_priority_car_comes_from_the_left_on_the_road_with_priority(geometry):
@@ -101,7 +103,8 @@ def test_a_priority_car_comes_from_the_left_on_the_road_with_priority(geometry):
         ("priority", _snapshot("J6_J5", stop=_give_way(state="M")), "has priority", ROUTE),
         ("priority", _snapshot("J6_J5", stop=_give_way(distance=20.0)), "ask 40-250 m", ROUTE),
         ("priority", _snapshot("J6_J5"), "has priority", ROUTE),
-        ("breakdown", _snapshot("J11_J6"), "one-way with one lane", ("J11_J6",)),
+        ("breakdown", _snapshot("J11_J6"), "one lane each way", ("J11_J6",)),
+        ("breakdown", _snapshot("J5_J10"), "one lane each way", ROUTE),
         ("breakdown", _snapshot(":J10_2", in_junction=True), "in a junction", ROUTE),
         ("breakdown", _snapshot("J9_J10"), "off the lesson route", ROUTE),
         ("meteor", _snapshot(), "unknown drill", ROUTE),
@@ -123,14 +126,13 @@ def test_the_console_and_the_protocol_ask_for_drills():
 
 
 class _Instructor:
-    """Asks for an amber at 30 s (refused: no light near yet) and again at 85 s, a
-    car with priority 130 m before J5, and a breakdown once the car is on Centre Avenue
-    (J5_J10, two lanes), in the car's lane."""
+    """Asks for a breakdown at 30 s (on J17_J14: one lane each way), an amber at 31 s (too
+    far from a light) and 230 m before J11, a car with priority 130 m before J5, and a
+    breakdown on Centre Avenue (two lanes each way: not a road for it)."""
 
     def __init__(self, control: LessonControl):
         self.control = control
-        self.asked_on_centre_avenue = False
-        self.asked_j5 = False
+        self.asked: set[str] = set()
 
     def lesson_started(self, info):
         pass
@@ -141,41 +143,48 @@ class _Instructor:
     def lesson_ended(self, outcome):
         pass
 
+    def _once(self, key: str, kind: str) -> None:
+        if key not in self.asked:
+            self.asked.add(key)
+            self.control.request_drill(DrillRequest(kind, "examiner"))
+
     def lesson_tick(self, tick):
-        if tick.t in (30.0, 85.0):
-            self.control.request_drill(DrillRequest("amber", "examiner"))
-        stop = tick.snapshot.next_stop
-        if tick.snapshot.edge_id == "J6_J5" and stop and stop.distance < 130 and not self.asked_j5:
-            self.asked_j5 = True
-            self.control.request_drill(DrillRequest("priority", "examiner"))
-        on_avenue = tick.snapshot.edge_id == "J5_J10" and tick.snapshot.lane_pos > 20.0
-        if on_avenue and not self.asked_on_centre_avenue:
-            self.asked_on_centre_avenue = True
-            self.control.request_drill(DrillRequest("breakdown", "examiner"))
+        snapshot, stop = tick.snapshot, tick.snapshot.next_stop
+        timed = {30.0: "breakdown", 31.0: "amber"}
+        if tick.t in timed:
+            self._once(str(tick.t), timed[tick.t])
+        if snapshot.edge_id == "J14_J11" and stop and stop.distance < 230:
+            self._once("J11", "amber")
+        if snapshot.edge_id == "J6_J5" and stop and stop.distance < 130:
+            self._once("J5", "priority")
+        if snapshot.edge_id == "J5_J10" and snapshot.lane_pos > 20.0:
+            self._once("J5_J10", "breakdown")
 
 
 def test_drills_asked_during_a_lesson_are_placed_logged_and_driven(tmp_path):
     control = LessonControl()
-    spec = find_lesson("signals-and-stops").with_overrides(traffic_vph=0.0, duration=300.0)
+    spec = find_lesson("signals-and-stops").with_overrides(traffic_vph=0.0)
     run_lesson(spec, tmp_path, listeners=[_Instructor(control)], control=control)
     ticks = read_log(tmp_path).ticks
     drills = [(t["t"], e) for t in ticks for e in t["events"] if e["type"] == "drill"]
     notes = [e["text"] for t in ticks for e in t["events"] if e["type"] == "note"]
     assert [(e["kind"], e["placed"]) for _, e in drills] == [
+        ("breakdown", True),
         ("amber", False),
         ("amber", True),
         ("priority", True),
-        ("breakdown", True),
+        ("breakdown", False),
     ]
-    assert "no traffic light" in drills[0][1]["why"]
-    assert notes[0].startswith("drill amber not placed")
-    assert drills[1][1]["set_piece"]["junction"] == "J11" and drills[1][0] == 85.1
-    assert drills[2][1]["set_piece"]["route"] == ["J10_J5", "J5_J2"]
-    at_j5 = [t for t in ticks if t["edge"] == "J6_J5" and t["stop"] and t["stop"][0] < 5.0]
-    assert min(t["speed"] for t in at_j5) < 0.05, "it gave way to the car with priority"
-    assert drills[3][1]["set_piece"]["edge"] == "J5_J10"
     assert all(e["from"] == "examiner" for _, e in drills)
+    assert "no traffic light" in drills[1][1]["why"] and "one lane each way" in drills[4][1]["why"]
+    assert any(n.startswith("drill amber not placed") and "(asked by examiner)" in n for n in notes)
+    # the broken-down car on J17_J14 was passed on the other side of the road
+    breakdown = drills[0][1]["set_piece"]
+    assert breakdown["edge"] == "J17_J14"
+    over = [t for t in ticks if t["lane"] == "J14_J17_0"]
+    assert over and min(t["lane_pos"] for t in over) < 578.3 - breakdown["position_m"]
     # the amber came 3 s before the line, and the car stopped for it
+    assert drills[2][1]["set_piece"]["junction"] == "J11"
     approach = [t for t in ticks if t["edge"] == "J14_J11" and t["stop"]]
     turns = [
         b for a, b in itertools.pairwise(approach) if (a["stop"][1], b["stop"][1]) == ("G", "y")
@@ -183,11 +192,9 @@ def test_drills_asked_during_a_lesson_are_placed_logged_and_driven(tmp_path):
     onset = turns[-1]
     assert onset["stop"][0] == pytest.approx(AMBER_TIME_TO_LINE * onset["speed"], abs=3.0)
     assert min(t["speed"] for t in approach if t["t"] > onset["t"]) < 0.05
-    # the broken-down car stands in the car's lane; the car waits behind it
-    breakdown = drills[3][1]["set_piece"]
-    asked_in = next(t["lane"] for t in ticks if t["t"] == drills[3][0])
-    assert asked_in == f"J5_J10_{breakdown['lane']}"
-    last = ticks[-1]
-    assert last["lane"] == asked_in and last["speed"] < 0.05 and 2.0 < last["leader_gap"] < 6.0
+    # it gave way to the car with priority at J5
+    assert drills[3][1]["set_piece"]["route"] == ["J10_J5", "J5_J2"]
+    at_j5 = [t for t in ticks if t["edge"] == "J6_J5" and t["stop"] and t["stop"][0] < 5.0]
+    assert min(t["speed"] for t in at_j5) < 0.05
     violations = json.loads((tmp_path / "violations.json").read_text())["violations"]
     assert violations == []

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import pytest
@@ -137,8 +138,11 @@ def test_passing_a_broken_down_car_on_the_other_side_is_not_wrong_way():
             for i in range(60)
         ]
 
-    assert drive(WrongWayRule(FACTS), passing(signals=4)) == []  # hazard lights
-    assert len(drive(WrongWayRule(FACTS), passing(signals=0))) == 1
+    one_lane_each_way = dataclasses.replace(FACTS, passable_roads=frozenset({"E"}))
+    assert drive(WrongWayRule(one_lane_each_way), passing(signals=4)) == []  # hazard lights
+    assert len(drive(WrongWayRule(one_lane_each_way), passing(signals=0))) == 1
+    # on a wider road the car is passed in the learner's own second lane, not against traffic
+    assert len(drive(WrongWayRule(FACTS), passing(signals=4))) == 1
 
 
 def test_following_distance_needs_a_close_leader_for_long():
