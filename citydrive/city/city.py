@@ -22,14 +22,12 @@ from citydrive.city.errors import CityError
 from citydrive.city.geometry import RoadGeometry
 from citydrive.city.observer import SnapshotBuilder
 from citydrive.city.pose import Pose
+from citydrive.city.routes import start_pose
 from citydrive.city.set_pieces import SetPiece
 from citydrive.city.snapshot import WorldSnapshot
 from citydrive.city.sumo_process import STEP_LENGTH, SumoProcess
-from citydrive.city.traffic import TrafficSpec, traffic_file
+from citydrive.city.traffic import TrafficSpec, traffic_file, without_departures_from
 from citydrive.physics.types import Indicator, VehicleState
-
-START_OFFSET = 5.0
-"""Distance from the start of the route's first lane to the ego's rear bumper at the start [m]."""
 
 TRAFFIC_END = 3600.0
 """Last background departure [s] unless told otherwise."""
@@ -146,12 +144,9 @@ class City:
         return self._ego
 
     def start_pose(self) -> Pose:
-        """Where the lesson starts: on the centre line of the first route edge's right-most
-        car lane, rear bumper `START_OFFSET` in, heading along the lane."""
-        lane_id = self.geometry.start_lane(self._route[0])
-        length = self.geometry.lane(lane_id).length
-        centre = min(START_OFFSET + 0.5 * self.ego_car.length, 0.5 * length)
-        return self.geometry.lane_pose(lane_id, centre)
+        """Where the lesson starts: on the centre line of the lane the route leaves its first
+        edge by, rear bumper `routes.START_OFFSET` in, heading along the lane."""
+        return start_pose(self.geometry, self._route, self.ego_car.length)
 
     def start(self, initial_state: VehicleState | None = None) -> None:
         """Start SUMO, run the warm-up and add the learner's car at `initial_state` (by
@@ -159,8 +154,11 @@ class City:
         enters the network with the first `tick`."""
         if self.running:
             raise CityError("the city is already running")
-        self.traffic_file = traffic_file(self.net_path, self.traffic, self.cache_dir)
-        routes = [self.traffic_file] if self.traffic_file is not None else []
+        trips = traffic_file(self.net_path, self.traffic, self.cache_dir)
+        if trips is not None:
+            trips = without_departures_from(trips, {self._route[0]})
+        self.traffic_file = trips
+        routes = [trips] if trips is not None else []
         process = SumoProcess(self.net_path, self.seed, routes, STEP_LENGTH, self.extra_sumo_args)
         process.start()
         self._process = process
@@ -225,6 +223,11 @@ class City:
         costs.step += stepped - moved
         costs.snapshot += done - stepped
         return snapshot
+
+    @property
+    def notes(self) -> tuple[str, ...]:
+        """What the city recovered from during the lesson (refused route extensions)."""
+        return tuple(self._ego.route_refusals) if self._ego is not None else ()
 
     def add_set_piece(self, piece: SetPiece) -> str | None:
         """Add a set piece while the lesson runs (an instructor's drill); returns the SUMO id

@@ -144,6 +144,8 @@ class EgoBridge:
         """True while the ego is in the simulation (False after it vanished, until re-added)."""
         self.insertions = 0
         """How often the ego was added (1 + re-additions)."""
+        self.route_refusals: list[str] = []
+        """Route extensions SUMO refused (the lesson goes on with the route it had)."""
         self._lesson_cursor = 0
         self._indicator: Indicator = "off"
         self._last_edge = self.lesson_route[0]
@@ -279,12 +281,16 @@ class EgoBridge:
         if len(new_route) < 2 or tuple(new_route) == ahead:
             self._ahead = ahead
             return ahead
-        self.process.call(
-            f"extending the ego's route from '{edge}'",
-            ls.vehicle.setRoute,
-            self.vehicle_id,
-            new_route,
-        )
+        try:
+            ls.vehicle.setRoute(self.vehicle_id, new_route)
+        except LIBSUMO_ERRORS as error:
+            # SUMO refuses a route it cannot join to where it has mapped the car (say onto a
+            # bike-only internal lane during a wide turn): keep its route, try next tick.
+            note = f"SUMO refused to extend the ego's route from '{edge}': {error}"
+            if not self.route_refusals or self.route_refusals[-1] != note:
+                self.route_refusals.append(note)
+            self._ahead = ahead
+            return ahead
         self._route_id = None  # read the route back after the next step
         self._ahead = tuple(new_route)
         return self._ahead

@@ -78,6 +78,8 @@ class Connection:
     tls_link_index: int
     """Index into the signal state string, -1 without a signal."""
     junction_id: str
+    passenger: bool = True
+    """True if the link itself allows passenger cars (its lanes may still not)."""
 
 
 class RoadGeometry:
@@ -338,20 +340,28 @@ class RoadGeometry:
             tls_id=tls or None,
             tls_link_index=int(c.getTLLinkIndex()) if tls else -1,
             junction_id=c.getFrom().getToNode().getID(),
+            passenger=bool(c.allows(PASSENGER)),
         )
 
     def next_edges(self, edge_id: str) -> tuple[tuple[str, str], ...]:
-        """Normal edges a passenger car can take after `edge_id`: (edge id, direction),
-        one entry per target edge."""
+        """Normal edges a passenger car may take after `edge_id` (turnarounds included; see
+        `drive_graph` for the routes a lesson draws): (edge id, direction), one per edge."""
         cached = self._next_edges.get(edge_id)
         if cached is None:
             seen: dict[str, str] = {}
             for link in self.edge_connections(edge_id):
                 target = self.lane(link.to_lane).edge_id
-                if target not in seen and self._edge(target).allows(PASSENGER):
+                if target not in seen and self._car_link(link):
                     seen[target] = link.direction
             cached = self._next_edges[edge_id] = tuple(seen.items())
         return cached
+
+    def _car_link(self, link: Connection) -> bool:
+        return (
+            link.passenger
+            and self.lane_allows_passenger_cars(link.from_lane)
+            and self.lane_allows_passenger_cars(link.to_lane)
+        )
 
     def choose_next_edge(self, edge_id: str, indicator: Indicator = "off") -> str | None:
         """The edge after `edge_id` a driver most likely takes: the indicated turn if
@@ -371,6 +381,16 @@ class RoadGeometry:
         return tuple(
             e.getID() for e in self.net.getEdges() if e.getFunction() == "" and e.allows(PASSENGER)
         )
+
+    @cached_property
+    def passenger_edge_set(self) -> frozenset[str]:
+        """`passenger_edges` as a set."""
+        return frozenset(self.passenger_edges)
+
+    @cached_property
+    def drive_graph(self) -> routes.DriveGraph:
+        """Which edge may follow which for a car, turnarounds and hairpins left out."""
+        return routes.DriveGraph(self)
 
     def route_length(self, edges: Iterable[str]) -> float:
         """Sum of the edge lengths of a route, junction interiors not counted [m]."""

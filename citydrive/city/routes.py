@@ -1,16 +1,21 @@
-"""Routes on a road network: checking, shortest routes, random routes of a given length, and
-the centre line a car follows along a route (lanes and junction interiors).
+"""Routes a passenger car may and can drive, on any SUMO network: the drive graph (links a car
+may use, turnarounds and hairpins left out), checking, shortest routes, random routes of a
+given length, the lanes a car takes along a route, and the centre line it follows.
 
 Works on any SUMO network through `RoadGeometry`; the random routes come from a seeded numpy
-`Generator`, so the same seed gives the same route.
+`Generator`, so the same seed gives the same route. Random routes stay inside the network's
+largest strongly connected part of the drive graph, so no route runs into a dead-end stub
+that only a turnaround would leave.
 """
 
 from __future__ import annotations
 
 import bisect
+import heapq
 import itertools
 import math
 from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -24,9 +29,30 @@ if TYPE_CHECKING:
 PASSENGER = "passenger"
 """The SUMO vehicle class routes are made for."""
 
+TURNAROUNDS = ("t", "T")
+"""SUMO link directions of a turnaround (right- and left-hand traffic)."""
+
+MAX_TURN_ANGLE = math.radians(150.0)
+"""A link that turns the car further than this is a hairpin no car makes in one go [rad]."""
+
 LANE_CHANGE_SPAN = (0.3, 0.7)
 """Where along an edge a centre line moves over to the lane the next turn needs, as
 fractions of the edge's length."""
+
+MIN_START_EDGE = 25.0
+"""A drawn route starts on an edge at least this long, so the car stands wholly on it,
+clear of both junctions [m]."""
+
+MIN_END_EDGE = 25.0
+"""A drawn route ends on an edge at least this long, so the car can stop clear of the last
+junction [m]."""
+
+START_OFFSET = 5.0
+"""Distance from the start of the route's first lane to the car's rear bumper at the start
+[m]."""
+
+MAX_VIA_LANES = 8
+"""Most internal lanes one link runs through (guards against a malformed net)."""
 
 
 def route_length(geometry: RoadGeometry, edges: Iterable[str]) -> float:
@@ -34,8 +60,145 @@ def route_length(geometry: RoadGeometry, edges: Iterable[str]) -> float:
     return sum(geometry.edge_length(e) for e in edges)
 
 
+class DriveGraph:
+    """Which normal edge may follow which for a passenger car: links whose lanes and whose
+    connection allow passenger cars, no turnaround, no hairpin sharper than `MAX_TURN_ANGLE`.
+
+    Args:
+        geometry: the network.
+    """
+
+    def __init__(self, geometry: RoadGeometry):
+        self.geometry = geometry
+        self._next: dict[str, tuple[tuple[str, str], ...]] = {}
+        self._core: frozenset[str] | None = None
+
+    def next_edges(self, edge_id: str) -> tuple[tuple[str, str], ...]:
+        """Edges a car may take after `edge_id`: (edge id, SUMO direction), one per edge."""
+        cached = self._next.get(edge_id)
+        if cached is None:
+            seen: dict[str, str] = {}
+            for link in drivable_links(self.geometry, edge_id):
+                target = self.geometry.lane(link.to_lane).edge_id
+                seen.setdefault(target, link.direction)
+            cached = self._next[edge_id] = tuple(seen.items())
+        return cached
+
+    def follows(self, edge_id: str, next_edge: str) -> bool:
+        """True if a car may drive from `edge_id` straight on into `next_edge`."""
+        return any(target == next_edge for target, _ in self.next_edges(edge_id))
+
+    @property
+    def core(self) -> frozenset[str]:
+        """The largest set of passenger edges each reachable from every other (Tarjan's
+        strongly connected components, iterative)."""
+        if self._core is None:
+            self._core = frozenset(max(self._components(), key=len, default=()))
+        return self._core
+
+    def _components(self) -> list[list[str]]:
+        order: dict[str, int] = {}
+        low: dict[str, int] = {}
+        on_stack: set[str] = set()
+        stack: list[str] = []
+        components: list[list[str]] = []
+        for root in self.geometry.passenger_edges:
+            if root in order:
+                continue
+            work = [(root, iter(self.next_edges(root)))]
+            order[root] = low[root] = len(order)
+            stack.append(root)
+            on_stack.add(root)
+            while work:
+                edge, successors = work[-1]
+                advanced = False
+                for target, _ in successors:
+                    if target not in order:
+                        order[target] = low[target] = len(order)
+                        stack.append(target)
+                        on_stack.add(target)
+                        work.append((target, iter(self.next_edges(target))))
+                        advanced = True
+                        break
+                    if target in on_stack:
+                        low[edge] = min(low[edge], order[target])
+                if advanced:
+                    continue
+                work.pop()
+                if work:
+                    parent = work[-1][0]
+                    low[parent] = min(low[parent], low[edge])
+                if low[edge] == order[edge]:
+                    component = []
+                    while True:
+                        member = stack.pop()
+                        on_stack.discard(member)
+                        component.append(member)
+                        if member == edge:
+                            break
+                    components.append(component)
+        return components
+
+    def shortest(self, from_edge: str, to_edge: str) -> list[str] | None:
+        """Shortest route by length between two edges (both included), None if none."""
+        geometry = self.geometry
+        best = {from_edge: 0.0}
+        previous: dict[str, str] = {}
+        queue = [(0.0, from_edge)]
+        while queue:
+            cost, edge = heapq.heappop(queue)
+            if edge == to_edge:
+                route = [edge]
+                while route[-1] != from_edge:
+                    route.append(previous[route[-1]])
+                return route[::-1]
+            if cost > best.get(edge, math.inf):
+                continue
+            for target, _ in self.next_edges(edge):
+                reached = cost + geometry.edge_length(target)
+                if reached < best.get(target, math.inf):
+                    best[target] = reached
+                    previous[target] = edge
+                    heapq.heappush(queue, (reached, target))
+        return None
+
+
+def drivable_links(geometry: RoadGeometry, edge_id: str) -> list[Connection]:
+    """Links out of an edge a passenger car may use and can make: both lanes and the link
+    allow passenger cars; no turnaround, no reversal onto the opposite edge, no hairpin."""
+    opposite = geometry.opposite_edge(edge_id)
+    links = []
+    for link in geometry.edge_connections(edge_id):
+        if not link.passenger or link.direction in TURNAROUNDS:
+            continue
+        if not (
+            geometry.lane_allows_passenger_cars(link.from_lane)
+            and geometry.lane_allows_passenger_cars(link.to_lane)
+        ):
+            continue
+        if geometry.lane(link.to_lane).edge_id == opposite:
+            continue
+        if abs(turn_angle(geometry, link)) > MAX_TURN_ANGLE:
+            continue
+        links.append(link)
+    return links
+
+
+def turn_angle(geometry: RoadGeometry, link: Connection) -> float:
+    """How far a link turns the car, from the end of its lane to the start of the next one
+    [rad, counter-clockwise positive, -pi..pi]."""
+    before = geometry.lane(link.from_lane).shape
+    after = geometry.lane(link.to_lane).shape
+    heading_in = math.atan2(before[-1][1] - before[-2][1], before[-1][0] - before[-2][0])
+    heading_out = math.atan2(after[1][1] - after[0][1], after[1][0] - after[0][0])
+    turn = heading_out - heading_in
+    return math.atan2(math.sin(turn), math.cos(turn))
+
+
 def check_route(geometry: RoadGeometry, edges: Sequence[str]) -> None:
-    """Raise `CityError` unless `edges` is a drivable chain of normal edges."""
+    """Raise `CityError` unless `edges` is a chain of normal edges a passenger car may drive:
+    every edge has a car lane, every link allows cars, and no link is a turnaround or a
+    hairpin; the message names the edges."""
     if not edges:
         raise CityError("the route is empty")
     for edge_id in edges:
@@ -43,21 +206,34 @@ def check_route(geometry: RoadGeometry, edges: Sequence[str]) -> None:
             raise CityError(f"route edge '{edge_id}' is not in the network {geometry.net_path}")
         if geometry.edge_function(edge_id) != "":
             raise CityError(f"route edge '{edge_id}' is not a normal road")
+        if edge_id not in geometry.passenger_edge_set:
+            raise CityError(f"route edge '{edge_id}' has no lane a passenger car may use")
+    graph = geometry.drive_graph
     for here, there in itertools.pairwise(edges):
-        if there not in dict(geometry.next_edges(here)):
+        if graph.follows(here, there):
+            continue
+        links = [
+            c for c in geometry.edge_connections(here) if geometry.lane(c.to_lane).edge_id == there
+        ]
+        if not links:
             raise CityError(f"route edge '{there}' does not follow '{here}' for a passenger car")
+        if any(c.direction in TURNAROUNDS for c in links) or there == geometry.opposite_edge(here):
+            raise CityError(
+                f"the route turns around from '{here}' into '{there}': a car cannot make it"
+            )
+        if all(c.passenger for c in links):
+            raise CityError(
+                f"the route turns from '{here}' into '{there}' more sharply than a car can"
+            )
+        raise CityError(f"the link from '{here}' into '{there}' is closed to passenger cars")
 
 
 def shortest_route(geometry: RoadGeometry, from_edge: str, to_edge: str) -> list[str] | None:
     """Shortest drivable route between two edges (both included), None if there is none."""
-    net = geometry.net
-    if not (geometry.has_edge(from_edge) and geometry.has_edge(to_edge)):
-        missing = from_edge if not geometry.has_edge(from_edge) else to_edge
-        raise CityError(f"the network has no edge '{missing}'")
-    path, _cost = net.getShortestPath(
-        net.getEdge(from_edge), net.getEdge(to_edge), vClass=PASSENGER
-    )
-    return None if path is None else [e.getID() for e in path]
+    for edge_id in (from_edge, to_edge):
+        if not geometry.has_edge(edge_id):
+            raise CityError(f"the network has no edge '{edge_id}'")
+    return geometry.drive_graph.shortest(from_edge, to_edge)
 
 
 def route_of_length(
@@ -65,23 +241,27 @@ def route_of_length(
 ) -> list[str]:
     """A drivable route of at least `min_length` [m], drawn with `rng`.
 
-    Starts on a random passenger edge and chains shortest routes to random waypoints until
-    it is long enough, so it works on small networks too; a leg that would begin with a
-    U-turn is skipped. Each leg is one Dijkstra search, so a large network costs a few
-    searches, never a pass over all pairs of edges. Raises `CityError` if the network has no
-    such route.
+    Starts on a random edge of the drive graph's core at least `MIN_START_EDGE` long and
+    chains shortest routes to random waypoints of the core until it is long enough, then
+    goes on to an edge at least `MIN_END_EDGE` long. The core is strongly connected, so
+    every leg exists and none ends in a stub. Each leg is one Dijkstra search. Raises
+    `CityError` if the network has no such route.
     """
-    candidates = geometry.passenger_edges
-    if not candidates:
-        raise CityError(f"the network {geometry.net_path} has no road a passenger car may use")
+    graph = geometry.drive_graph
+    core = [e for e in geometry.passenger_edges if e in graph.core]
+    starts = [e for e in core if geometry.edge_length(e) >= MIN_START_EDGE]
+    if len(core) < 2 or not starts:
+        raise CityError(
+            f"the network {geometry.net_path} has no roads a passenger car can drive round "
+            "without turning around"
+        )
     for _ in range(max_attempts):
-        route = [candidates[int(rng.integers(len(candidates)))]]
+        route = [starts[int(rng.integers(len(starts)))]]
         length = geometry.edge_length(route[0])
         failures = 0
         while length < min_length and failures < max_attempts:
-            waypoint = candidates[int(rng.integers(len(candidates)))]
-            leg = shortest_route(geometry, route[-1], waypoint)
-            if leg is None or len(leg) < 2 or _is_u_turn(geometry, route[-1], leg[1]):
+            leg = graph.shortest(route[-1], core[int(rng.integers(len(core)))])
+            if leg is None or len(leg) < 2:
                 failures += 1
                 continue
             for edge_id in leg[1:]:
@@ -89,17 +269,100 @@ def route_of_length(
                 length += geometry.edge_length(edge_id)
                 if length >= min_length:
                     break
-        if length >= min_length:
+        if length >= min_length and _end_on_a_long_edge(geometry, route):
             return route
     raise CityError(
         f"found no route of {min_length:.0f} m in {geometry.net_path} after {max_attempts} tries"
     )
 
 
-def _is_u_turn(geometry: RoadGeometry, edge: str, next_edge: str) -> bool:
-    return geometry.edge_start_junction(next_edge) == geometry.edge_end_junction(
-        edge
-    ) and geometry.edge_end_junction(next_edge) == geometry.edge_start_junction(edge)
+def _end_on_a_long_edge(geometry: RoadGeometry, route: list[str]) -> bool:
+    """Extend `route` straight on (within the core) until its last edge is long enough."""
+    graph = geometry.drive_graph
+    for _ in range(20):
+        if geometry.edge_length(route[-1]) >= MIN_END_EDGE:
+            return True
+        options = [(e, d) for e, d in graph.next_edges(route[-1]) if e in graph.core]
+        if not options:
+            return False
+        rank = {d: i for i, d in enumerate(("s", "R", "L", "r", "l"))}
+        route.append(min(options, key=lambda option: rank.get(option[1], 9))[0])
+    return False
+
+
+@dataclass(frozen=True)
+class LaneStep:
+    """How a car drives one route edge."""
+
+    edge_id: str
+    entry_lane: str
+    """The lane it arrives on."""
+    exit_lane: str
+    """The lane it leaves by (the same as `entry_lane` unless it changes lanes)."""
+    link: Connection | None
+    """The link it takes into the next route edge; None on the last edge."""
+
+
+def plan_lanes(geometry: RoadGeometry, edges: Sequence[str]) -> tuple[LaneStep, ...]:
+    """The lanes a car takes along a drivable route, chosen from the end backwards: on each
+    edge the link into the next edge that arrives on the lane needed there (so the car
+    changes lanes as little as possible), right-most for straight on and right turns,
+    left-most for left turns; car lanes and links only."""
+    exit_lane = geometry.start_lane(edges[-1])
+    steps = [LaneStep(edges[-1], exit_lane, exit_lane, None)]
+    for k in range(len(edges) - 2, -1, -1):
+        wanted = steps[0].entry_lane
+        candidates = [
+            c
+            for c in drivable_links(geometry, edges[k])
+            if geometry.lane(c.to_lane).edge_id == edges[k + 1]
+        ]
+        if not candidates:
+            check_route(geometry, edges)  # names what is wrong
+            raise CityError(f"route edge '{edges[k + 1]}' does not follow '{edges[k]}'")
+        link = min(candidates, key=lambda c, w=wanted: _lane_cost(geometry, c, w))
+        following = steps[0]
+        steps[0] = LaneStep(following.edge_id, link.to_lane, following.exit_lane, following.link)
+        steps.insert(0, LaneStep(edges[k], link.from_lane, link.from_lane, link))
+    first = steps[0]
+    steps[0] = LaneStep(first.edge_id, first.exit_lane, first.exit_lane, first.link)
+    return tuple(steps)
+
+
+def _lane_cost(geometry: RoadGeometry, link: Connection, wanted_lane: str) -> tuple[int, int]:
+    """Order of preference of a link: lanes to change after it, then the side of the road
+    its lane is on (right-most first, left-most for a left turn)."""
+    change = abs(geometry.lane(link.to_lane).index - geometry.lane(wanted_lane).index)
+    side = geometry.lane(link.from_lane).index
+    return change, -side if link.direction in ("l", "L") else side
+
+
+def start_lane_of_route(geometry: RoadGeometry, edges: Sequence[str]) -> str:
+    """The lane a car starts a route on: the one it leaves the first edge by."""
+    return plan_lanes(geometry, edges)[0].exit_lane
+
+
+def start_pose(geometry: RoadGeometry, edges: Sequence[str], car_length: float) -> Pose:
+    """Where a car starts a route: on the centre line of the lane it leaves the first edge
+    by, rear bumper `START_OFFSET` [m] in (or centred on a shorter lane), heading along it."""
+    lane_id = start_lane_of_route(geometry, edges)
+    length = geometry.lane(lane_id).length
+    centre = min(START_OFFSET + 0.5 * car_length, 0.5 * length)
+    return geometry.lane_pose(lane_id, centre)
+
+
+def via_lanes(geometry: RoadGeometry, link: Connection) -> list[str]:
+    """The internal lanes a link runs through, in order (SUMO's own path through the
+    junction)."""
+    chain: list[str] = []
+    lane = link.via_lane
+    while lane is not None and lane.startswith(":") and len(chain) < MAX_VIA_LANES:
+        chain.append(lane)
+        following = geometry.net.getLane(lane).getOutgoing()
+        if not following:
+            break
+        lane = following[0].getViaLaneID() or None
+    return chain
 
 
 class CentreLine:
@@ -115,7 +378,7 @@ class CentreLine:
         check_route(geometry, edges)
         self.geometry = geometry
         self.edges = tuple(edges)
-        points = _route_points(geometry, self.edges)
+        points = _route_points(geometry, plan_lanes(geometry, self.edges))
         self.points = points
         """Vertices of the line, (n, 2) [m]."""
         steps = np.hypot(*np.diff(points, axis=0).T)
@@ -138,25 +401,21 @@ class CentreLine:
         return Pose(x0 + f * (x1 - x0), y0 + f * (y1 - y0), math.atan2(y1 - y0, x1 - x0))
 
 
-def _route_points(geometry: RoadGeometry, edges: tuple[str, ...]) -> np.ndarray:
-    departure_lane, links = _plan_lanes(geometry, edges)
+def _route_points(geometry: RoadGeometry, plan: Sequence[LaneStep]) -> np.ndarray:
     points: list[tuple[float, float]] = []
-    arrival_lane = departure_lane[0]
-    for k in range(len(edges)):
-        lane_out = departure_lane[k]
-        if arrival_lane == lane_out:
-            points.extend(geometry.lane(lane_out).shape)
+    for step in plan:
+        if step.entry_lane == step.exit_lane:
+            points.extend(geometry.lane(step.exit_lane).shape)
         else:
-            length = geometry.lane(lane_out).length
+            length = geometry.lane(step.exit_lane).length
             start, end = (f * length for f in LANE_CHANGE_SPAN)
-            points.extend(_vertices_between(geometry, arrival_lane, -math.inf, start))
-            points.append(geometry.lane_pose(arrival_lane, start)[:2])
-            points.append(geometry.lane_pose(lane_out, end)[:2])
-            points.extend(_vertices_between(geometry, lane_out, end, math.inf))
-        if k < len(links):
-            for via in _via_chain(geometry, links[k]):
+            points.extend(_vertices_between(geometry, step.entry_lane, -math.inf, start))
+            points.append(geometry.lane_pose(step.entry_lane, start)[:2])
+            points.append(geometry.lane_pose(step.exit_lane, end)[:2])
+            points.extend(_vertices_between(geometry, step.exit_lane, end, math.inf))
+        if step.link is not None:
+            for via in via_lanes(geometry, step.link):
                 points.extend(geometry.lane(via).shape)
-            arrival_lane = links[k].to_lane
     unique = [points[0]]
     for p in points[1:]:
         if math.hypot(p[0] - unique[-1][0], p[1] - unique[-1][1]) > 1e-6:
@@ -171,37 +430,3 @@ def _vertices_between(
     shape = geometry.lane(lane_id).shape
     positions = geometry.vertex_positions(lane_id)
     return [p for p, s in zip(shape, positions, strict=True) if start < s < end]
-
-
-def _plan_lanes(
-    geometry: RoadGeometry, edges: tuple[str, ...]
-) -> tuple[list[str], list[Connection]]:
-    """Per edge the lane to leave it on, and the link used into the next edge, chosen from
-    the end backwards so that a car arrives on the lane it needs where the net allows."""
-    departure = [geometry.start_lane(edges[-1])]
-    links: list[Connection] = []
-    for k in range(len(edges) - 2, -1, -1):
-        target_edge = edges[k + 1]
-        candidates = [
-            c
-            for c in geometry.edge_connections(edges[k])
-            if geometry.lane(c.to_lane).edge_id == target_edge
-        ]
-        wanted = departure[0]
-        link = next((c for c in candidates if c.to_lane == wanted), candidates[0])
-        links.insert(0, link)
-        departure.insert(0, link.from_lane)
-    return departure, links
-
-
-def _via_chain(geometry: RoadGeometry, link: Connection) -> list[str]:
-    """The internal lanes a link runs through, in order."""
-    chain: list[str] = []
-    lane = link.via_lane
-    while lane is not None and lane.startswith(":") and len(chain) < 8:
-        chain.append(lane)
-        following = geometry.net.getLane(lane).getOutgoing()
-        if not following:
-            break
-        lane = following[0].getViaLaneID() or None
-    return chain

@@ -32,6 +32,7 @@ GENERATOR_TIMEOUT = 600.0
 """Longest wait for randomTrips.py [s]."""
 
 _HEADER_COMMENT = re.compile(r"<!--.*?-->\s*", re.DOTALL)
+_DEPART_EDGE = re.compile(r'<trip [^>]*\bfrom="([^"]*)"')
 
 
 @dataclass(frozen=True)
@@ -109,6 +110,30 @@ def traffic_file(
         staged.write_text(text, encoding="utf-8")
         staged.replace(target)  # atomic, so a concurrent reader never sees half a file
     return target
+
+
+def without_departures_from(trip_file: Path, edges: frozenset[str] | set[str]) -> Path:
+    """The trip file less the trips that depart from `edges` (the learner's start edge, so
+    nothing is inserted onto the car standing there), cached beside it."""
+    key = hashlib.sha256("\0".join(sorted(edges)).encode()).hexdigest()[:12]
+    target = trip_file.with_name(f"{trip_file.name.removesuffix('.rou.xml')}-clear-{key}.rou.xml")
+    if target.is_file():
+        return target
+    kept = [
+        line
+        for line in trip_file.read_text(encoding="utf-8").splitlines(keepends=True)
+        if _departure_edge(line) not in edges
+    ]
+    staged = target.with_name(f".{target.name}.{os.getpid()}.tmp")
+    staged.write_text("".join(kept), encoding="utf-8")
+    staged.replace(target)
+    return target
+
+
+def _departure_edge(line: str) -> str | None:
+    """The edge a trip line departs from, None for any other line."""
+    found = _DEPART_EDGE.search(line)
+    return found.group(1) if found else None
 
 
 def _cache_key(net: Path, spec: TrafficSpec) -> str:

@@ -94,6 +94,7 @@ def lesson_from_args(args: argparse.Namespace) -> LessonSpec:
         engine=args.engine,
         gearbox=args.gearbox,
         seed=args.seed,
+        traffic_seed=args.seed,
         duration=args.duration,
         misbehave=tuple(spec.misbehave) + tuple(args.misbehave) if args.misbehave else None,
         candidate=args.candidate,
@@ -132,7 +133,7 @@ def run_lesson_command(args: argparse.Namespace) -> int:
         f"{verdict['reason']}"
     )
     print(f"log, lesson, summary, violations and report in {outcome.out_dir}")
-    return 0 if outcome.completed else 1
+    return 0 if outcome.completed or outcome.timed_out else 1
 
 
 def _drive(spec, out: Path, args: argparse.Namespace, listeners: list) -> LessonOutcome:

@@ -35,6 +35,9 @@ STANDSTILL_GAP = 4.0
 """Gap kept to a standing vehicle ahead [m]."""
 STOP_LINE_MARGIN = 1.5
 """Where the front bumper stops before a stop line [m]."""
+END_STOP_MARGIN = 3.0
+"""The car stops with its front bumper this far before the end of the route, clear of the
+last junction [m]."""
 STOP_SIGN_WAIT = 1.5
 """Standing time at a stop sign before moving on [s]."""
 YIELD_SPEED = 15.0 / 3.6
@@ -112,7 +115,7 @@ class Autopilot:
         self.automatic = automatic
         self.memory = _Memory()
         self.pedal_work = PedalWork(car, automatic)
-        self.progress = progress or RouteProgress(path, car.cg_to_rear_axle)
+        self.progress = progress or RouteProgress(path, car)
         self.passing = PassingPlan(car.length)
         """Passing a broken-down car on a road with one lane each way."""
 
@@ -199,7 +202,7 @@ class Autopilot:
         allowed = np.minimum(path.speed_limit[ahead] + excess, path.curve_speed[ahead])
         gaps = np.maximum(path.distance[ahead] - along - v * PREVIEW_TIME, 0.0)
         target = float(np.min(np.sqrt(allowed**2 + 2 * COMFORT_DECELERATION * gaps)))
-        target = min(target, _stop_speed(self.path.length - along - 2.0))
+        target = min(target, _stop_speed(self.progress.to_end - END_STOP_MARGIN))
         if snapshot is not None:
             target = min(target, self._junction_speed(t, v, snapshot))
             stop = snapshot.next_stop

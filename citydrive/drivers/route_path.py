@@ -1,17 +1,20 @@
 """The centre-line path of a lesson route, for the autopilot to follow.
 
-Lanes are chosen so that each one connects to the next route edge; junctions are crossed on
-a quadratic curve from the end of the incoming lane to the start of the outgoing one, so
-the path needs nothing from the network but lane shapes and connections (any network).
+Lanes are chosen so that each one connects to the next route edge (car lanes only);
+junctions are crossed on SUMO's own internal lanes of the link taken, so the path goes
+where the network says a car goes, on any network.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from citydrive.city.geometry import RoadGeometry
+from citydrive.cars.spec import CarSpec
+from citydrive.city.geometry import Connection, RoadGeometry
+from citydrive.city.routes import plan_lanes, via_lanes
 from citydrive.drivers.passing import passable_road
 
 POINT_SPACING = 1.0
@@ -20,6 +23,16 @@ CORNERING_ACCELERATION = 2.0
 """Comfortable lateral acceleration in curves [m/s^2]."""
 LANE_CHANGE_LENGTH = 25.0
 """Length over which the path moves across to another lane [m]."""
+TURN_RADIUS = 5.5
+"""Tightest curve of a path unless told otherwise: a car's turning circle (about 4 m at the
+rear axle) with a margin [m]."""
+TURN_RADIUS_MARGIN = 1.35
+"""A path's tightest curve over the car's own turning circle [-]: room for the steering to
+catch up."""
+EASING_ROUNDS = 400
+"""Most rounds of easing a path's tight curves [-]."""
+EASING_REACH = 4
+"""Path points either side of a tight one that are eased with it [-]."""
 
 
 @dataclass(frozen=True)
@@ -29,8 +42,10 @@ class Turn:
     at: float
     """Path distance of the stop line [m]."""
     direction: str
-    """SUMO link direction: s, l, r, L, R, t."""
+    """SUMO link direction: s, l, r, L, R."""
     junction_id: str
+    link: Connection | None = None
+    """The link taken (its signal and its fixed state)."""
 
 
 @dataclass(frozen=True)
@@ -44,71 +59,84 @@ class LaneChange:
 
 
 class RoutePath:
-    """Points every `POINT_SPACING` m along the route, with limits, turns and lane changes."""
+    """Points every `POINT_SPACING` m along the route, with limits, turns and lane changes.
 
-    def __init__(self, geometry: RoadGeometry, edges: list[str] | tuple[str, ...]):
+    Lanes and links come from `routes.plan_lanes` (car lanes only, as few lane changes as
+    the turns allow); a junction is crossed on SUMO's own internal lanes of the chosen link,
+    then the whole line is eased until no curve is tighter than `turn_radius`.
+
+    Args:
+        geometry: the network.
+        edges: a drivable route.
+        turn_radius: the tightest curve the path may have [m] (from the car's turning
+            circle, with a margin).
+    """
+
+    def __init__(
+        self,
+        geometry: RoadGeometry,
+        edges: list[str] | tuple[str, ...],
+        turn_radius: float = TURN_RADIUS,
+    ):
         self.edges = tuple(edges)
-        lanes = _choose_lanes(geometry, self.edges)
+        plan = plan_lanes(geometry, self.edges)
         points: list[np.ndarray] = []
         limits: list[np.ndarray] = []
         places: list[str] = []
-        self.turns: list[Turn] = []
-        self.lane_changes: list[LaneChange] = []
-        length = 0.0
-        previous_end: np.ndarray | None = None
-        previous_heading: np.ndarray | None = None
-        for index, (entry_lane, exit_lane) in enumerate(lanes):
-            entry = np.array(geometry.lane_shape(entry_lane), dtype=float)
-            exit_shape = np.array(geometry.lane_shape(exit_lane), dtype=float)
-            if previous_end is not None:
-                link = geometry.connection_between(lanes[index - 1][1], entry_lane)
-                crossing = _junction_curve(
-                    previous_end, previous_heading, entry[0], entry[1] - entry[0]
-                )
-                self.turns.append(
-                    Turn(
-                        at=length,
-                        direction=link.direction if link else "s",
-                        junction_id=link.junction_id if link else "",
-                    )
-                )
-                points.append(crossing)
-                limits.append(np.full(len(crossing), geometry.speed_limit(entry_lane)))
-                junction = (
-                    link.junction_id if link else geometry.edge_start_junction(self.edges[index])
-                )
-                places += [junction] * len(crossing)
-                length += _polyline_length(np.vstack([previous_end, crossing, entry[0]]))
-            if entry_lane == exit_lane:
+        turn_marks: list[tuple[int, Connection]] = []
+        change_marks: list[tuple[int, str]] = []
+        count = 0
+        for index, step in enumerate(plan):
+            entry = geometry.lane_shape(step.entry_lane)
+            limit = geometry.speed_limit(step.exit_lane)
+            if step.entry_lane == step.exit_lane:
                 shape = _resample(entry)
             else:
-                shape = _lane_change(entry, exit_shape)
+                shape = _lane_change(entry, geometry.lane_shape(step.exit_lane))
                 side = (
                     "left"
-                    if geometry.lane(exit_lane).index > geometry.lane(entry_lane).index
+                    if geometry.lane(step.exit_lane).index > geometry.lane(step.entry_lane).index
                     else "right"
                 )
-                self.lane_changes.append(LaneChange(start=length + _change_start(entry), side=side))
+                start = min(int(_change_start(entry) / POINT_SPACING), len(shape) - 1)
+                change_marks.append((count + start, side))
             points.append(shape)
-            limits.append(np.full(len(shape), geometry.speed_limit(exit_lane)))
+            limits.append(np.full(len(shape), limit))
             places += [self.edges[index]] * len(shape)
-            length += _polyline_length(shape)
-            previous_end = shape[-1]
-            previous_heading = shape[-1] - shape[-2] if len(shape) > 1 else np.array([1.0, 0.0])
-        raw = np.vstack(points)
-        limit = np.concatenate(limits)
-        distance = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(raw, axis=0).T))])
-        keep = np.concatenate([[True], np.diff(distance) > 1e-6])
+            count += len(shape)
+            if step.link is None:
+                continue
+            turn_marks.append((count - 1, step.link))
+            crossing = _crossing(geometry, step.link, shape[-1])
+            if len(crossing):
+                # the higher of the two roads' limits: never SUMO's internal junction speed
+                after = geometry.speed_limit(step.link.to_lane)
+                points.append(crossing)
+                limits.append(np.full(len(crossing), max(limit, after)))
+                places += [step.link.junction_id] * len(crossing)
+                count += len(crossing)
+        raw = _ease_curves(np.vstack(points), 1.0 / turn_radius)
+        steps = np.hypot(*np.diff(raw, axis=0).T)
+        keep = np.concatenate([[True], steps > 1e-6])
+        kept_index = np.cumsum(keep) - 1  # raw index -> index among the kept points
         self.points = raw[keep]
-        self.distance = distance[keep]
-        self.speed_limit = limit[keep]
+        self.distance = np.concatenate([[0.0], np.cumsum(steps[steps > 1e-6])])
+        self.speed_limit = np.concatenate(limits)[keep]
         self.places: tuple[str, ...] = tuple(np.array(places, dtype=object)[keep])
         """Per point: the route edge, or the junction id on a crossing."""
+        self.turns = [
+            Turn(float(self.distance[kept_index[i]]), link.direction, link.junction_id, link)
+            for i, link in turn_marks
+        ]
+        self.lane_changes = [
+            LaneChange(float(self.distance[kept_index[i]]), side) for i, side in change_marks
+        ]
         self.length = float(self.distance[-1])
         self.curvature = _curvature(self.points)
         self.curve_speed = np.sqrt(CORNERING_ACCELERATION / np.maximum(self.curvature, 1e-4))
         """Speed at each point that keeps cornering comfortable [m/s]."""
-        self.first_lane = lanes[0][0]
+        self.first_lane = plan[0].entry_lane
+        self.last_lane = plan[-1].exit_lane
         self.passable = frozenset(edge for edge in self.edges if passable_road(geometry, edge))
         """Route edges with one lane and a lane the other way beside it, where a standing
         obstruction is passed on the other side of the road."""
@@ -142,19 +170,38 @@ class RoutePath:
         return point + left_offset * np.array([-direction[1], direction[0]])
 
 
+def path_turn_radius(car: CarSpec) -> float:
+    """The tightest curve a path for `car` may have: its turning circle at the rear axle
+    with `TURN_RADIUS_MARGIN`, never below `TURN_RADIUS` [m]."""
+    circle = car.wheelbase / math.tan(car.max_road_wheel_angle)
+    return max(TURN_RADIUS, TURN_RADIUS_MARGIN * circle)
+
+
 class RouteProgress:
     """How far along a `RoutePath` the car is: the path point nearest its rear axle, found
-    near last tick's, once per state however many readers ask."""
+    near last tick's, once per state however many readers ask.
+
+    Args:
+        path: the route's path.
+        car: the car driven (where its rear axle and front bumper are).
+    """
 
     END_MARGIN = 8.0
-    """The route counts as driven this close to its end [m]."""
+    """The route counts as driven once the car stands with its front bumper this close to
+    the route's end, or drives past it [m]."""
+    STOPPED_SPEED = 0.3
+    """Slower than this the car counts as standing [m/s]."""
 
-    def __init__(self, path: RoutePath, cg_to_rear_axle: float):
+    def __init__(self, path: RoutePath, car: CarSpec):
         self.path = path
-        self.cg_to_rear_axle = cg_to_rear_axle
+        self.cg_to_rear_axle = car.cg_to_rear_axle
+        self.rear_axle_to_front = car.cg_to_rear_axle + 0.5 * car.length
+        """From the rear axle forward to the front bumper [m]."""
         self.index = 0
         self.off_path = 0.0
         """Distance of the rear axle from the path [m]."""
+        self.speed = 0.0
+        """The car's speed at the last update [m/s]."""
         self._seen: object = None
 
     def update(self, state) -> None:
@@ -166,16 +213,29 @@ class RouteProgress:
         rear_y = state.y - self.cg_to_rear_axle * np.sin(state.heading)
         self.index = self.path.nearest(rear_x, rear_y, self.index)
         self.off_path = float(np.hypot(*(self.path.points[self.index] - (rear_x, rear_y))))
+        self.speed = float(state.speed)
 
     @property
     def along(self) -> float:
-        """Distance along the route [m]."""
+        """Distance of the rear axle along the route [m]."""
         return float(self.path.distance[self.index])
 
     @property
+    def front_along(self) -> float:
+        """Distance of the front bumper along the route [m]."""
+        return self.along + self.rear_axle_to_front
+
+    @property
+    def to_end(self) -> float:
+        """From the front bumper to the route's end [m] (negative past it)."""
+        return self.path.length - self.front_along
+
+    @property
     def finished(self) -> bool:
-        """True once the car is at the end of the route."""
-        return self.along >= self.path.length - self.END_MARGIN
+        """True once the car stands at the end of the route, or has driven past it."""
+        if self.to_end <= 0.0:
+            return True
+        return self.to_end <= self.END_MARGIN and abs(self.speed) < self.STOPPED_SPEED
 
     @property
     def place(self) -> str:
@@ -183,40 +243,36 @@ class RouteProgress:
         return self.path.places[self.index]
 
 
-def _choose_lanes(geometry: RoadGeometry, edges: tuple[str, ...]) -> list[tuple[str, str]]:
-    """(entry lane, exit lane) per edge: exit lanes connect to the next edge."""
-    exits: list[str] = []
-    entries: list[str] = []
-    for index, edge in enumerate(edges):
-        lanes = [
-            lane for lane in geometry.edge_lanes(edge) if geometry.lane_allows_passenger_cars(lane)
-        ]
-        if index + 1 < len(edges):
-            links = [
-                c
-                for c in geometry.edge_connections(edge)
-                if geometry.lane(c.to_lane).edge_id == edges[index + 1]
-            ]
-            if not links:
-                raise ValueError(f"route edge '{edges[index + 1]}' does not follow '{edge}'")
-            left_turn = links[0].direction in ("l", "L", "t")
-            ordered = sorted(
-                links, key=lambda c: geometry.lane(c.from_lane).index, reverse=left_turn
-            )
-            exits.append(ordered[0].from_lane)
-        else:
-            exits.append(lanes[0])
-        if index == 0:
-            entries.append(exits[0])
-        else:
-            link = geometry.connection_between(exits[index - 1], exits[index])
-            arriving = (
-                link.to_lane
-                if link and geometry.lane(link.to_lane).edge_id == edge
-                else exits[index]
-            )
-            entries.append(arriving)
-    return list(zip(entries, exits, strict=True))
+def _crossing(geometry: RoadGeometry, link, start: np.ndarray) -> np.ndarray:
+    """Points through the junction along the link's internal lanes, every `POINT_SPACING` m,
+    both ends left out (they are the roads' ends)."""
+    vias = via_lanes(geometry, link)
+    if not vias:
+        end = geometry.lane_shape(link.to_lane)[0]
+        gap = float(np.hypot(*(end - start)))
+        count = max(int(gap / POINT_SPACING), 1)
+        return start + (end - start) * np.linspace(0.0, 1.0, count + 1)[1:-1, None]
+    shape = np.vstack([geometry.lane_shape(via) for via in vias])
+    resampled = _resample(np.vstack([start, shape]))
+    return resampled[1:-1] if len(resampled) > 2 else resampled[1:1]
+
+
+def _ease_curves(points: np.ndarray, max_curvature: float) -> np.ndarray:
+    """The line with every curve tighter than `max_curvature` [1/m] eased: points there and
+    a few either side are pulled towards their neighbours' mean, round after round, until
+    none is too tight (the curve then starts earlier and ends later, like a driver's). The
+    first and last points stay put."""
+    eased = points.copy()
+    for _ in range(EASING_ROUNDS):
+        tight = _curvature(eased) > max_curvature
+        if not tight.any():
+            break
+        near = np.convolve(tight, np.ones(2 * EASING_REACH + 1), "same") > 0
+        near[0] = near[-1] = False
+        mean = eased.copy()
+        mean[1:-1] = 0.5 * eased[1:-1] + 0.25 * (eased[:-2] + eased[2:])
+        eased[near] = mean[near]
+    return eased
 
 
 def _resample(shape: np.ndarray) -> np.ndarray:
@@ -242,32 +298,6 @@ def _lane_change(entry: np.ndarray, exit_shape: np.ndarray) -> np.ndarray:
     weight = np.clip((np.arange(count) - start) / max(steps, 1), 0.0, 1.0)
     weight = weight * weight * (3 - 2 * weight)  # smoothstep: no kink at either end
     return a * (1 - weight[:, None]) + b * weight[:, None]
-
-
-def _junction_curve(
-    start: np.ndarray, start_dir: np.ndarray, end: np.ndarray, end_dir: np.ndarray
-) -> np.ndarray:
-    start_dir = start_dir / (np.linalg.norm(start_dir) or 1.0)
-    end_dir = end_dir / (np.linalg.norm(end_dir) or 1.0)
-    gap = float(np.linalg.norm(end - start))
-    control = _tangent_intersection(start, start_dir, end, end_dir)
-    if control is None or np.linalg.norm(control - start) > 2 * gap + 1.0:
-        control = (start + end) / 2
-    count = max(int(gap / POINT_SPACING), 2)
-    t = np.linspace(0.0, 1.0, count + 1)[1:-1, None]
-    return (1 - t) ** 2 * start + 2 * (1 - t) * t * control + t**2 * end
-
-
-def _tangent_intersection(
-    p: np.ndarray, u: np.ndarray, q: np.ndarray, w: np.ndarray
-) -> np.ndarray | None:
-    matrix = np.array([u, -w]).T
-    if abs(np.linalg.det(matrix)) < 1e-6:
-        return None
-    a, b = np.linalg.solve(matrix, q - p)
-    if a <= 0 or b <= 0:
-        return None
-    return p + a * u
 
 
 def _polyline_length(points: np.ndarray) -> float:

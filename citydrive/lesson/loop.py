@@ -19,7 +19,7 @@ from citydrive.drivers.autopilot import Autopilot
 from citydrive.drivers.base import ControlSource
 from citydrive.drivers.misbehaviour import parse_knob, wrong_turn_route
 from citydrive.drivers.passing import passable_road
-from citydrive.drivers.route_path import RoutePath, RouteProgress
+from citydrive.drivers.route_path import RoutePath, RouteProgress, path_turn_radius
 from citydrive.drivers.script import ScriptSource
 from citydrive.lesson.control import DrillRequest, InstructorMessage, LessonControl, Pacer
 from citydrive.lesson.drills import DRILL_SOURCE, DrillUnavailable, plan_drill
@@ -36,6 +36,8 @@ MAX_ROUTE_LESSON = 3600.0
 """A lesson driven to the end of its route stops after this much simulated time [s]."""
 OFF_ROUTE_LIMIT = 30.0
 """Farther than this from the route's path ends the lesson [m]."""
+TIME_UP = "lesson time of"
+"""How the reason of a lesson whose time ran out begins."""
 PAUSED_POLL = 1 / 60
 """How often listeners hear from a paused lesson [s]."""
 
@@ -62,9 +64,12 @@ class LessonOutcome:
     distance: float
     """Distance driven [m]."""
     completed: bool
+    """True only when the route was driven to its end."""
     reason: str
     out_dir: Path
     times: RoomTimes
+    timed_out: bool = False
+    """True when the lesson's time ran out before the end of the route."""
 
 
 def resolve_route(spec: LessonSpec, geometry: RoadGeometry) -> list[str]:
@@ -111,8 +116,8 @@ def run_lesson(
     geometry = RoadGeometry.load(spec.network)
     route = resolve_route(spec, geometry)
     _check_set_pieces(spec, geometry, route)
-    path = RoutePath(geometry, route)
-    along_route = RouteProgress(path, car.cg_to_rear_axle)
+    path = RoutePath(geometry, route, path_turn_radius(car))
+    along_route = RouteProgress(path, car)
     if driver is None:
         driver = _lesson_driver(spec, car, path, along_route, geometry)
     control = control or LessonControl()
@@ -141,6 +146,7 @@ def run_lesson(
     pacer = Pacer(speed)
     between = _between_ticks(listeners)
     t, reason, completed = 0.0, "", False
+    city_notes: tuple[str, ...] = ()
     state = snapshot = None
     try:
         city = City(
@@ -193,7 +199,7 @@ def run_lesson(
                 times.rules += ruled - ticked
                 times.log += logged - ruled
                 along_route.update(state)
-                reason, completed = _end_of_lesson(along_route, t, limit, spec.duration is not None)
+                reason, completed = _end_of_lesson(along_route, t, limit)
                 if reason:
                     break
                 if progress and round(t / STEP) % 100 == 0:
@@ -206,6 +212,7 @@ def run_lesson(
                 costs.snapshot,
             )
             times.ticks = costs.ticks
+            city_notes = city.notes
     except CityError as error:
         reason = f"the simulation failed: {error}"
     finally:
@@ -221,9 +228,12 @@ def run_lesson(
             }
             for r in control.take_drills()
         ]
-        log.end(
-            {"t": t, "reason": reason, "completed": completed, **({"events": late} if late else {})}
-        )
+        end: dict = {"t": t, "reason": reason, "completed": completed}
+        if late:
+            end["events"] = late
+        if city_notes:
+            end["city_notes"] = list(city_notes)
+        log.end(end)
         violations = book.finish(snapshot)
         verdict = judge(violations, profile)
         write_json(
@@ -235,7 +245,8 @@ def run_lesson(
             },
         )
     distance = 0.0 if state is None else state.odometer
-    outcome = LessonOutcome(t, distance, completed, reason, out_dir, times)
+    timed_out = reason.startswith(TIME_UP)
+    outcome = LessonOutcome(t, distance, completed, reason, out_dir, times, timed_out)
     write_json(
         out_dir / "summary.json",
         {
@@ -271,22 +282,21 @@ def _lesson_driver(
     if turn is not None:
         # The autopilot follows a route of its own that turns off the lesson's.
         detour = wrong_turn_route(geometry, path.edges, turn.at_edge)
-        own_path = RoutePath(geometry, detour)
-        progress = RouteProgress(own_path, car.cg_to_rear_axle)
+        own_path = RoutePath(geometry, detour, path_turn_radius(car))
+        progress = RouteProgress(own_path, car)
         return Autopilot(car, own_path, automatic=automatic, misbehaviours=knobs, progress=progress)
     return Autopilot(car, path, automatic=automatic, misbehaviours=knobs, progress=along_route)
 
 
-def _end_of_lesson(
-    along_route: RouteProgress, t: float, limit: float, timed: bool
-) -> tuple[str, bool]:
-    """(why the lesson ends now, completed), or ("", False) while it goes on."""
-    if along_route.finished and not timed:
+def _end_of_lesson(along_route: RouteProgress, t: float, limit: float) -> tuple[str, bool]:
+    """(why the lesson ends now, completed), or ("", False) while it goes on. A lesson is
+    completed only when its route was driven to the end; its time is a maximum."""
+    if along_route.finished:
         return "reached the end of the route", True
     if along_route.off_path > OFF_ROUTE_LIMIT:
         return f"left the lesson route by more than {OFF_ROUTE_LIMIT:.0f} m", False
     if t >= limit - 1e-9:
-        return f"lesson time of {limit:.0f} s is up", timed
+        return f"{TIME_UP} {limit:.0f} s is up before the end of the route", False
     return "", False
 
 

@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from typing import Any
 
-START_OFFSET = 5.0
+from citydrive.city import routes
+
+START_OFFSET = routes.START_OFFSET
 """Distance from the start of the route's first lane to the ego's rear bumper at the start
-[m]; the same value as `citydrive.city.city.START_OFFSET` (a test holds them equal; the
-server does not import the module that loads libsumo)."""
+[m]."""
 
 
 def start_pose(info: Any) -> tuple[float, float, float]:
@@ -15,16 +16,12 @@ def start_pose(info: Any) -> tuple[float, float, float]:
     coordinates.
 
     Taken from `info.start_pose` when the lesson hands one over; otherwise worked out from
-    the route and the road geometry the way the city places the car: on the centre line of
-    the first edge's right-most car lane, rear bumper `START_OFFSET` in.
+    the route and the road geometry the way the city places the car
+    (`citydrive.city.routes.start_pose`).
     """
     given = getattr(info, "start_pose", None)
     if given is not None:
         x, y, heading = given[0], given[1], given[2]
         return float(x), float(y), float(heading)
-    geometry = info.geometry
-    lane_id = geometry.start_lane(info.route[0])
-    length = geometry.lane(lane_id).length
-    centre = min(START_OFFSET + 0.5 * info.car.length, 0.5 * length)
-    x, y, heading = geometry.lane_pose(lane_id, centre)
+    x, y, heading = routes.start_pose(info.geometry, info.route, info.car.length)
     return float(x), float(y), float(heading)

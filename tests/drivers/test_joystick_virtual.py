@@ -229,7 +229,7 @@ def test_a_real_lesson_pauses_while_the_wheel_is_unplugged(devices, tmp_path):
         control=control,
         speed=None,
     )
-    assert outcome.completed and outcome.simulated_seconds == pytest.approx(5.0)
+    assert outcome.timed_out and outcome.simulated_seconds == pytest.approx(5.0)
     assert unplugger.paused_by == {("wheel",)} and unplugger.polls >= 5
     ticks = read_log(tmp_path).ticks
     assert len(ticks) == 50

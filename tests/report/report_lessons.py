@@ -1,6 +1,6 @@
 """The lesson the report tests share: first-drive for 130 s without traffic, speeding by
-20 km/h and no indicator on J1_J2 (one speeding window from t = 56.5 s, one missed right
-signal at J2 at t = 87 s)."""
+20 km/h and no indicator on J1_J2 (one speeding window from about t = 56 s, one missed right
+signal at J2 at about t = 86 s)."""
 
 from __future__ import annotations
 

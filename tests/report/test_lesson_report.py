@@ -40,12 +40,15 @@ def test_report_has_exactly_the_scripted_faults(lesson_copy):
     assert speeding["edge"] == "J1_J2" and speeding["category"] == "use of speed"
     assert indicator["category"] == "signals" and indicator["context"]["junction"] == "J2"
     assert document["candidate"] == "unknown"
-    assert document["complete"] and document["completed"]
+    assert document["complete"] and document["completed"] is False  # time up first
     assert document["verdict"] == _violations_file(lesson_copy)["verdict"]
     assert document["verdict"]["passed"] is False
     assert document["score"]["counts"]["dangerous"] == 1
     assert document["score"]["counts"]["minor"] == 1
-    assert document["score"]["driving_score"] == pytest.approx(0.60 * 0.95)
+    # a lesson whose time ran out scores only the share of the route it drove
+    assert document["score"]["driving_score"] == pytest.approx(
+        0.60 * 0.95 * document["route_completion"], abs=1e-3
+    )
     assert 0.3 < document["route_completion"] < 1.0
     grid = {row["category"]: row["faults"] for row in document["categories"]}
     assert grid["use of speed"] == 1 and grid["signals"] == 1 and sum(grid.values()) == 2
@@ -139,14 +142,15 @@ def test_the_picture_index_ties_pictures_to_their_violations(lesson_copy):
     pictures.mkdir()
     for name in ("082.4_speeding.png", "082.4_speeding_2.png"):
         (pictures / name).write_bytes(_png("#ff8800"))
+    window = _violations_file(lesson_copy)["violations"][0]
     index = [
         {
             "file": "082.4_speeding_2.png",
             "rule": "speeding",
             "severity": "dangerous",
             "t": 82.4,
-            "t_start": 56.5,
-            "t_end": 82.1,
+            "t_start": window["t_start"],
+            "t_end": window["t_end"],
         },
         {"file": "../report.json", "rule": "indicator", "t": 87.0, "t_start": 87.0, "t_end": 87.0},
     ]

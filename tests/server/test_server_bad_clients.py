@@ -85,7 +85,7 @@ def test_bad_clients_leave_the_lesson_log_unchanged(tmp_path):
     recorder.on_tick = churn_during_the_lesson
     outcome, _ = run_with(spec, tmp_path / "served", server, control, recorder, speed=20.0)
     assert not errors
-    assert outcome.completed
+    assert outcome.timed_out
     alone = (tmp_path / "alone" / "lesson.jsonl").read_bytes()
     served = (tmp_path / "served" / "lesson.jsonl").read_bytes()
     assert served == alone
@@ -137,7 +137,7 @@ def test_a_stalled_client_does_not_hold_up_the_lesson_or_its_end(tmp_path):
     recorder = Recorder()
     recorder.on_tick = watch
     outcome, log = run_with(short_lesson(60.0), tmp_path, server, control, recorder)
-    assert outcome.completed and len(log.ticks) == 600
+    assert outcome.timed_out and len(log.ticks) == 600
     assert not server.running, "lesson_ended joined the server thread"
     queued = [c["queued"] for c in watched[-1]["per_client"]]
     assert all(q <= 8 for q in queued)

@@ -76,7 +76,7 @@ def test_pause_and_resume_from_a_client(tmp_path):
     reader.start()
     outcome, log = run_with(short_lesson(5.0), tmp_path, server, control, recorder)
     reader.join(5.0)
-    assert outcome.completed and len(log.ticks) == 50
+    assert outcome.timed_out and len(log.ticks) == 50
     assert recorder.paused and {who for _, who in recorder.paused} == {(f"client:{peer}",)}
     pauses = [m["paused_by"] for m in seen if m["type"] == "pause"]
     assert pauses == [[f"client:{peer}"], []]
@@ -92,7 +92,7 @@ def test_a_lost_connection_lifts_its_pause(tmp_path):
     quitter.close()
     wait_until(lambda: not control.paused, 5.0, "the pause to be lifted")
     outcome, _ = run_with(short_lesson(3.0), tmp_path, server, control)
-    assert outcome.completed
+    assert outcome.timed_out
 
 
 def test_a_client_can_end_the_lesson(tmp_path):

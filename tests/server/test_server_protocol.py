@@ -137,12 +137,10 @@ def test_the_validator_finds_faults():
 
 def test_start_pose_is_where_the_city_puts_the_car():
     from citydrive.cars import load_car
-    from citydrive.city.city import START_OFFSET as CITY_START_OFFSET
     from citydrive.city.city import City
     from citydrive.city.geometry import RoadGeometry
     from citydrive.lesson.catalogue import find_lesson
 
-    assert START_OFFSET == CITY_START_OFFSET
     spec = find_lesson("first-drive")
     car = load_car(spec.car)
     geometry = RoadGeometry.load(spec.network)

@@ -46,7 +46,7 @@ def test_paper_lines_match_the_lesson_log_tick_for_tick(tmp_path):
     outcome, log = run_with(short_lesson(30.0), tmp_path, server, control, recorder)
     for client in (named, silent, json_hello):
         client.closed.wait(5.0)
-    assert outcome.completed and len(log.ticks) == 300
+    assert outcome.timed_out and len(log.ticks) == 300
     origin = json_hello.json_lines("hello")[-1]["lesson"]["origin"]
     x0, y0 = origin["x"], origin["y"]
     assert (x0, y0) == pytest.approx(start_pose(recorder.info)[:2], abs=5e-4)
@@ -62,7 +62,7 @@ def test_paper_lines_match_the_lesson_log_tick_for_tick(tmp_path):
             assert abs(x - (tick["x"] - x0)) <= _tolerance(d["x"], 0.001)
             assert line.count(".") == 3  # y and x, speed: fixed decimals; rpm none
         end = client.json_lines("end")[-1]
-        assert end["dropped"] == 0 and end["completed"] is True
+        assert end["dropped"] == 0 and end["completed"] is False
         assert end["reason"] == outcome.reason
     moved = [parse_paper_line(line) for line in named.paper_lines()]
     assert moved[0][2:] == (0.0, 0.0), "the first tick starts at the start pose"

@@ -55,7 +55,7 @@ def test_a_virtual_wheel_drives_a_lesson_to_its_end_through_the_window(tmp_path)
     outcome = run_interactive_lesson(
         spec, tmp_path, progress=said.append, extra_listeners=[script], speed=None
     )
-    assert outcome.completed and outcome.simulated_seconds == pytest.approx(14.0)
+    assert outcome.timed_out and outcome.simulated_seconds == pytest.approx(14.0)
     assert any("Logitech G29" in line and "logitech-g29" in line for line in said)
     assert set(script.paused_by) == {("wheel",)} and len(script.paused_by) >= 10
     ticks = read_log(tmp_path).ticks
@@ -111,7 +111,7 @@ def test_keyboard_events_reach_the_driver_and_p_pauses_and_resumes(tmp_path):
     )
     spec = find_lesson("first-drive").with_overrides(duration=3.0)
     outcome = run_interactive_lesson(spec, tmp_path, KEYBOARD, extra_listeners=[keys], speed=None)
-    assert outcome.completed
+    assert outcome.timed_out
     assert {who for _, who in keys.paused} == {("user",)}
     assert all(t == pytest.approx(1.0) for t, _ in keys.paused)
     ticks = read_log(tmp_path).ticks
