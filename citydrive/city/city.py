@@ -156,7 +156,9 @@ class City:
             raise CityError("the city is already running")
         trips = traffic_file(self.net_path, self.traffic, self.cache_dir)
         if trips is not None:
-            trips = without_departures_from(trips, {self._route[0]})
+            # SUMO inserts a departing car at the start of its edge whether or not the
+            # learner's car is there: none departs from a road of the lesson route
+            trips = without_departures_from(trips, set(self._route))
         self.traffic_file = trips
         routes = [trips] if trips is not None else []
         process = SumoProcess(self.net_path, self.seed, routes, STEP_LENGTH, self.extra_sumo_args)

@@ -15,44 +15,37 @@ import numpy as np
 
 from citydrive.cars.spec import CarSpec
 from citydrive.drivers import passing
+from citydrive.drivers.junction_driving import (
+    COMFORT_DECELERATION,
+    PREVIEW_TIME,
+    JunctionDriving,
+    stop_speed,
+)
 from citydrive.drivers.misbehaviour import Misbehaviour
 from citydrive.drivers.passing import PassingPlan
 from citydrive.drivers.pedals import PedalWork
 from citydrive.drivers.route_path import RoutePath, RouteProgress
 from citydrive.physics.types import Controls, VehicleState
 
-COMFORT_DECELERATION = 2.0
-"""Planned braking [m/s^2]."""
-FIRM_DECELERATION = 3.5
-"""Braking the autopilot still uses to stop at a give-way line for a vehicle with priority;
-nearer than that it has committed and goes on [m/s^2]."""
-AMBER_STOP_DECELERATION = 3.0
-"""Amber: the autopilot stops if this deceleration is enough (it needs no reaction time);
-otherwise it goes on without slowing [m/s^2]."""
 TIME_GAP = 2.0
 """Gap kept to the vehicle ahead [s]."""
 STANDSTILL_GAP = 4.0
 """Gap kept to a standing vehicle ahead [m]."""
-STOP_LINE_MARGIN = 1.5
-"""Where the front bumper stops before a stop line [m]."""
 END_STOP_MARGIN = 3.0
 """The car stops with its front bumper this far before the end of the route, clear of the
 last junction [m]."""
-STOP_SIGN_WAIT = 1.5
-"""Standing time at a stop sign before moving on [s]."""
-YIELD_SPEED = 15.0 / 3.6
-"""Speed over a yield line [m/s]."""
 INDICATE_BEFORE = 40.0
 """Indicate this far before a turn [m] (and at least 3 s before)."""
-PREVIEW_TIME = 0.7
-"""Speed limits ahead are planned from where the car will be this much later, so the pedal
-work's lag does not carry it past a stop line [s]."""
 MOVE_OFF_SIGNAL = 2.0
 """At the start the car stands this long with the left indicator on before moving off [s]."""
-GAP_ACCEPTANCE_TIME = 5.0
-"""A vehicle with priority this close in time keeps the car waiting at the line [s]."""
-EMERGENCY_TIME = 0.8
-"""A leader closer than this time at the current speed (plus 2 m) calls for full braking [s]."""
+EMERGENCY_DECELERATION = 3.0
+"""Closing on the vehicle ahead so fast that matching its speed needs more than this calls
+for full braking [m/s^2]."""
+EMERGENCY_GAP = 1.5
+"""The gap full braking keeps to the vehicle ahead [m]."""
+LEADER_MAX_HEADING = math.radians(60.0)
+"""A vehicle SUMO names as leader whose heading differs from the car's by more than this is
+crossing its path (a junction foe), not ahead of it in its lane [rad]."""
 OFF_ROAD_BEYOND = 2.5
 """The off_road knob steers the car's centre this far beyond the lane's right edge [m]."""
 OFFSET_RATE = 2.0
@@ -67,21 +60,13 @@ HESITATE_SHARE = 0.3
 """The hesitate knob drives at this share of the limit [-]."""
 JUNCTION_STOP_TIME = 5.0
 """How long the `stop_in_junction` knob stands inside the junction [s]."""
-STOP_STATES = ("r", "u")
-YIELD_STATES = ("m", "=", "g", "o")
-STOP_SIGN_STATES = ("s", "w")
 
 
 @dataclass
 class _Memory:
-    waited_at: str | None = None
-    waited_since: float | None = None
-    cleared_junction: str | None = None
     junction_stop_since: float | None = None
     stalled: bool = False
     """The stall knob has stalled the engine once (it acts once)."""
-    amber_go: str | None = None
-    """Junction the car goes through on amber: it does not slow down before the line."""
 
 
 class Autopilot:
@@ -116,6 +101,8 @@ class Autopilot:
         self.memory = _Memory()
         self.pedal_work = PedalWork(car, automatic)
         self.progress = progress or RouteProgress(path, car)
+        self.junctions = JunctionDriving(car, path, self.progress)
+        """Stop lines, signals and give-way lines along the path."""
         self.passing = PassingPlan(car.length)
         """Passing a broken-down car on a road with one lane each way."""
 
@@ -148,7 +135,7 @@ class Autopilot:
             snapshot is not None
             and "ignore_leader" not in self._active
             and not self._passing_leader(snapshot)
-            and _emergency(state, snapshot.leader)
+            and _emergency(state, _path_leader(snapshot))
         )
         pedals = self.pedal_work.pedals(t, state, target, emergency)
         if "harsh_brake" in self._active:
@@ -199,69 +186,26 @@ class Autopilot:
         for knob in self.misbehaviours:
             if knob.name == "speeding" and knob.name in self._active:
                 excess = (knob.value if knob.value is not None else 20.0) / 3.6
-        allowed = np.minimum(path.speed_limit[ahead] + excess, path.curve_speed[ahead])
         gaps = np.maximum(path.distance[ahead] - along - v * PREVIEW_TIME, 0.0)
-        target = float(np.min(np.sqrt(allowed**2 + 2 * COMFORT_DECELERATION * gaps)))
-        target = min(target, _stop_speed(self.progress.to_end - END_STOP_MARGIN))
+        room = 2 * COMFORT_DECELERATION * gaps
+        curves = float(np.min(np.sqrt(path.curve_speed[ahead] ** 2 + room)))
+        limits = float(np.min(np.sqrt((path.speed_limit[ahead] + excess) ** 2 + room)))
+        target = min(limits, curves, stop_speed(self.progress.to_end - END_STOP_MARGIN))
         if snapshot is not None:
-            target = min(target, self._junction_speed(t, v, snapshot))
-            stop = snapshot.next_stop
-            if stop is not None and stop.junction_id == self.memory.amber_go:
-                target = max(target, v)
-            elif snapshot.in_junction:
-                self.memory.amber_go = self.memory.cleared_junction = None
+            target = min(target, self.junctions.speed(t, v, snapshot, self._active))
+            if self.junctions.going_on_amber():
+                target = min(max(target, v), curves)  # no slowing for the line, for curves yes
             if "tailgate" in self._active:
-                following = _following_speed(v, snapshot.leader, TAILGATE_TIME_GAP, TAILGATE_GAP)
+                following = _following_speed(
+                    v, _path_leader(snapshot), TAILGATE_TIME_GAP, TAILGATE_GAP
+                )
             elif "ignore_leader" in self._active or self._passing_leader(snapshot):
                 following = math.inf
             else:
-                following = _following_speed(v, snapshot.leader, TIME_GAP, STANDSTILL_GAP)
+                following = _following_speed(v, _path_leader(snapshot), TIME_GAP, STANDSTILL_GAP)
             target = min(target, following, self._passing_speed(snapshot))
             target = min(target, self._lane_change_speed(snapshot, along))
         return target
-
-    def _junction_speed(self, t: float, v: float, snapshot: Any) -> float:
-        stop = snapshot.next_stop
-        memory = self.memory
-        if stop is None or stop.junction_id == memory.cleared_junction:
-            return math.inf
-        distance = stop.distance - STOP_LINE_MARGIN - v * PREVIEW_TIME
-        state = stop.link_state
-        if "run_red" in self._active and state in (*STOP_STATES, "y"):
-            return math.inf
-        if "run_amber" in self._active and state == "y":
-            return math.inf
-        if "roll_stop" in self._active and state in STOP_SIGN_STATES:
-            state = "m"
-        if state in STOP_STATES:
-            memory.amber_go = None
-            return _stop_speed(distance)
-        if state == "y":
-            if memory.amber_go == stop.junction_id:
-                return math.inf
-            room = stop.distance - STOP_LINE_MARGIN
-            if room > v * v / (2 * AMBER_STOP_DECELERATION):
-                return _stop_speed(distance)
-            memory.amber_go = stop.junction_id  # too close to stop smoothly: go, keep going
-            return math.inf
-        if state in STOP_SIGN_STATES:
-            if v < 0.1 and distance < 3.0:
-                if memory.waited_at != stop.junction_id:
-                    memory.waited_at, memory.waited_since = stop.junction_id, t
-                if t - (memory.waited_since or t) >= STOP_SIGN_WAIT and self._clear_to_go(snapshot):
-                    memory.cleared_junction = stop.junction_id
-                    return math.inf
-            return _stop_speed(distance)
-        if state in YIELD_STATES:
-            if distance < 20.0 and "no_yield" not in self._active:
-                to_line = max(stop.distance, 0.0) / max(v, YIELD_SPEED)
-                if not self._clear_to_go(snapshot, lead_time=to_line):
-                    return _stop_speed(distance)
-                room = stop.distance - STOP_LINE_MARGIN
-                if room < v * v / (2 * FIRM_DECELERATION):
-                    memory.cleared_junction = stop.junction_id  # too late to stop: go on
-            return math.sqrt(YIELD_SPEED**2 + 2 * COMFORT_DECELERATION * max(distance, 0.0))
-        return math.inf
 
     def _passing_room(self, snapshot: Any, edge: str, along: float) -> tuple[bool, float]:
         """Whether a pass may start here (not with the ignore_leader knob), and the room for
@@ -320,12 +264,8 @@ class Autopilot:
                 return change.side
         return "off"
 
-    def _clear_to_go(
-        self, snapshot: Any, lane_change_side: str | None = None, lead_time: float = 0.0
-    ) -> bool:
-        """No vehicle with priority within `GAP_ACCEPTANCE_TIME` of the car's path once the
-        car is there, `lead_time` [s] from now (junctions), or no vehicle beside the car in
-        the lane it wants (lane changes)."""
+    def _lane_is_free(self, snapshot: Any, side: str) -> bool:
+        """No vehicle beside the car in the lane on `side` it wants to move into."""
         ego = snapshot.ego
         cos_h, sin_h = math.cos(ego.heading), math.sin(ego.heading)
         for other in snapshot.nearby:
@@ -336,31 +276,31 @@ class Autopilot:
                     math.sin(other.heading - ego.heading), math.cos(other.heading - ego.heading)
                 )
             )
-            if lane_change_side is not None:
-                beside = 1.5 < (left if lane_change_side == "left" else -left) < 5.5
-                if beside and -25.0 < ahead < 12.0 and turn < math.radians(30):
-                    return False
-                continue
-            if turn < math.radians(30) or other.speed < 0.5:
-                continue  # same direction, or standing
-            heading_x, heading_y = math.cos(other.heading), math.sin(other.heading)
-            closing = -(dx * heading_x + dy * heading_y)  # its distance along its way to us
-            distance = math.hypot(dx, dy)
-            if closing > 0 and distance / other.speed < GAP_ACCEPTANCE_TIME + lead_time:
+            beside = 1.5 < (left if side == "left" else -left) < 5.5
+            if beside and -25.0 < ahead < 12.0 and turn < math.radians(30):
                 return False
         return True
 
     def _lane_change_speed(self, snapshot: Any, along: float) -> float:
         for change in self.path.lane_changes:
             to_start = change.start - along
-            if -2.0 < to_start < 40.0 and not self._clear_to_go(snapshot, change.side):
-                return _stop_speed(to_start)
+            if -2.0 < to_start < 40.0 and not self._lane_is_free(snapshot, change.side):
+                return stop_speed(to_start)
         return math.inf
 
 
-def _stop_speed(distance: float) -> float:
-    """Speed from which a comfortable stop ends `distance` [m] ahead [m/s]."""
-    return math.sqrt(2 * COMFORT_DECELERATION * max(distance, 0.0))
+def _path_leader(snapshot: Any) -> Any:
+    """The snapshot's leader if it drives along the car's way; None for a vehicle crossing
+    it (SUMO names junction foes as leaders; gap acceptance deals with those)."""
+    leader = snapshot.leader
+    if leader is None:
+        return None
+    heading = snapshot.ego.heading
+    for other in snapshot.nearby:
+        if other.id == leader.vehicle_id:
+            turn = math.atan2(math.sin(other.heading - heading), math.cos(other.heading - heading))
+            return leader if abs(turn) <= LEADER_MAX_HEADING else None
+    return leader
 
 
 def _following_speed(v: float, leader: Any, time_gap: float, standstill_gap: float) -> float:
@@ -379,10 +319,13 @@ def _following_speed(v: float, leader: Any, time_gap: float, standstill_gap: flo
 
 
 def _emergency(state: VehicleState, leader: Any) -> bool:
-    """True when the vehicle ahead is too close to stop for comfortably."""
+    """True when the vehicle ahead closes in faster than planned braking can answer: the
+    deceleration that matches its speed within the gap (less `EMERGENCY_GAP`) is over
+    `EMERGENCY_DECELERATION`, or it is closer than `EMERGENCY_GAP` while not pulling away."""
     if leader is None or state.speed < 1.0:
         return False
     closing = state.speed - leader.speed
-    return leader.gap < 2.0 + EMERGENCY_TIME * state.speed or (
-        closing > 0 and leader.gap < closing * closing / (2 * COMFORT_DECELERATION) + 2.0
-    )
+    room = leader.gap - EMERGENCY_GAP
+    if room <= 0.0:
+        return closing >= 0.0
+    return closing > 0.0 and closing * closing / (2.0 * room) > EMERGENCY_DECELERATION

@@ -106,5 +106,5 @@ def wrong_turn_route(geometry, route: tuple[str, ...], at_edge: str | None) -> l
     if not options:
         raise ValueError(f"misbehave 'wrong_turn': no other road to take after '{at_edge}'")
     other = min(options)[1]
-    onward = [edge for edge, _ in geometry.next_edges(other)]
-    return [*route[: index + 1], other, *onward[:1]]
+    onward = sorted((order.get(d, 9), edge) for edge, d in geometry.drive_graph.next_edges(other))
+    return [*route[: index + 1], other, *[edge for _, edge in onward[:1]]]

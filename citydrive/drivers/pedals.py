@@ -13,8 +13,9 @@ SPEED_TIME_CONSTANT = 0.7
 """Speed errors are closed over about this long [s]."""
 MAX_ACCELERATION = 1.8
 """Wanted acceleration at most [m/s^2]."""
-MAX_PLANNED_DECELERATION = 3.4
-"""Wanted deceleration at most, outside emergencies [m/s^2]."""
+MAX_PLANNED_DECELERATION = 3.0
+"""Wanted deceleration at most, outside emergencies, with room for engine braking below
+the examiner's 3.5 to 4 m/s^2 of harsh braking [m/s^2]."""
 ENGINE_BRAKING = 0.4
 """Deceleration left to engine braking and rolling before the brake pedal is used [m/s^2]."""
 LAUNCH_TIME = 1.5

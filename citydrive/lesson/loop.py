@@ -34,7 +34,7 @@ STEP = 0.1
 """The loop's tick, the paper's dt [s]."""
 MAX_ROUTE_LESSON = 3600.0
 """A lesson driven to the end of its route stops after this much simulated time [s]."""
-OFF_ROUTE_LIMIT = 30.0
+OFF_ROUTE_LIMIT = 50.0
 """Farther than this from the route's path ends the lesson [m]."""
 TIME_UP = "lesson time of"
 """How the reason of a lesson whose time ran out begins."""

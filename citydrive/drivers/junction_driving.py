@@ -1,0 +1,196 @@
+"""`JunctionDriving`: how the autopilot takes the junctions along its path: every stop line
+within its stopping distance planned for by its link's state (a signal's colour, a stop
+sign, a give-way line), amber decided once, stop signs waited at, and give-way lines
+approached slowly enough to stop until the way is seen to be clear (`gap_acceptance`).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from citydrive.cars.spec import CarSpec
+from citydrive.drivers.gap_acceptance import crossing_is_clear
+from citydrive.drivers.route_path import RoutePath, RouteProgress
+
+COMFORT_DECELERATION = 2.0
+"""Planned braking [m/s^2]."""
+FIRM_DECELERATION = 3.5
+"""Braking the autopilot still uses to stop at a give-way line for a vehicle with priority;
+nearer than that it has committed and goes on [m/s^2]."""
+PREVIEW_TIME = 0.7
+"""Stop lines are planned from where the car will be this much later, so the pedal work's
+lag does not carry it past them [s]."""
+AMBER_STOP_DECELERATION = 3.0
+"""Amber: the autopilot stops if this deceleration is enough (it needs no reaction time);
+otherwise it goes on without slowing [m/s^2]."""
+STOP_LINE_MARGIN = 1.5
+"""Where the front bumper stops before a stop line [m]."""
+STOP_SIGN_WAIT = 1.5
+"""Standing time at a stop sign before moving on [s]."""
+YIELD_SPEED = 15.0 / 3.6
+"""Speed over a yield line [m/s]."""
+YIELD_LOOK_FROM = 20.0
+"""From this far before a give-way line the car looks for traffic with priority [m]."""
+YIELD_COMMIT_DECELERATION = 2.5
+"""Approaching a give-way line the car stays slow enough to stop at the line with this
+much braking until it has seen the way is clear [m/s^2]."""
+YIELD_DECIDE_AT = 4.0
+"""This close to a give-way line, seen clear, the car goes [m]."""
+YIELD_CREEP_SPEED = 1.5
+"""The slowest a car creeps up to a give-way line [m/s]."""
+JUNCTION_HORIZON = 60.0
+"""Stop lines at least this far along the path are planned for [m]."""
+STOP_LINE_PASSED = 1.0
+"""Past its stop line by this much a junction no longer slows the car [m]."""
+STOP_STATES = ("r", "u")
+YIELD_STATES = ("m", "=", "g", "o")
+STOP_SIGN_STATES = ("s", "w")
+
+
+class JunctionDriving:
+    """The junction decisions of one autopilot along its path.
+
+    Args:
+        car: the car driven (its length, for gap acceptance).
+        path: the route's path (its turns carry the links taken).
+        progress: where the car is along the path.
+    """
+
+    def __init__(self, car: CarSpec, path: RoutePath, progress: RouteProgress):
+        self.car = car
+        self.path = path
+        self.progress = progress
+        self.waited_since: dict[int, float] = {}
+        """When the car came to stand at each stop sign, by the index of the path's turn."""
+        self.cleared: set[int] = set()
+        """Turns the car has decided to go through (stop signs waited at, clear yields)."""
+        self.amber_go: set[int] = set()
+        """Turns the car goes through on amber: it does not slow down before their line."""
+        self.amber_stop: set[int] = set()
+        """Turns whose amber the car has decided to stop for."""
+
+    def speed(self, t: float, v: float, snapshot: Any, active: set[str]) -> float:
+        """The speed the junctions ahead allow: every stop line along the path within the
+        stopping distance (and at least `JUNCTION_HORIZON`), each by its link's state now
+        (a signal's colour from the snapshot, any other link's fixed state) [m/s]."""
+        front = self.progress.front_along
+        horizon = max(JUNCTION_HORIZON, v * v / (2 * COMFORT_DECELERATION) + 30.0)
+        target = math.inf
+        for index, turn in enumerate(self.path.turns):
+            distance = turn.at - front
+            if distance < -STOP_LINE_PASSED:
+                continue
+            if distance > horizon:
+                break
+            if distance < 0.0:
+                self.cleared.discard(index)
+                continue  # over the line: in the junction, on through it
+            state = link_state(turn, snapshot)
+            if state is None:
+                continue
+            target = min(
+                target, self._stop_line_speed(t, v, snapshot, active, index, distance, state)
+            )
+        return target
+
+    def _stop_line_speed(
+        self,
+        t: float,
+        v: float,
+        snapshot: Any,
+        active: set[str],
+        index: int,
+        to_line: float,
+        state: str,
+    ) -> float:
+        """The speed one stop line `to_line` [m] ahead allows, its link in `state` [m/s]."""
+        if index in self.cleared:
+            return math.inf
+        distance = to_line - STOP_LINE_MARGIN - v * PREVIEW_TIME
+        if "run_red" in active and state in (*STOP_STATES, "y"):
+            return math.inf
+        if "run_amber" in active and state == "y":
+            return math.inf
+        if "roll_stop" in active and state in STOP_SIGN_STATES:
+            state = "m"
+        if state in STOP_STATES:
+            self.amber_go.discard(index)
+            return stop_speed(distance)
+        if state == "y":
+            if index in self.amber_go:
+                return math.inf
+            room = to_line - STOP_LINE_MARGIN
+            if index in self.amber_stop or room > v * v / (2 * AMBER_STOP_DECELERATION):
+                self.amber_stop.add(index)  # decided to stop: it stops
+                return stop_speed(distance)
+            self.amber_go.add(index)  # too close to stop smoothly: go, keep going
+            return math.inf
+        self.amber_go.discard(index)
+        self.amber_stop.discard(index)
+        if state in STOP_SIGN_STATES:
+            if v < 0.1 and distance < 3.0:
+                since = self.waited_since.setdefault(index, t)
+                if t - since >= STOP_SIGN_WAIT and self.clear_to_go(snapshot):
+                    self.cleared.add(index)
+                    return math.inf
+            return stop_speed(distance)
+        if state in YIELD_STATES:
+            if "no_yield" in active:
+                return math.inf
+            room = to_line - STOP_LINE_MARGIN
+            if room < YIELD_LOOK_FROM:
+                if not self.clear_to_go(snapshot):
+                    return stop_speed(distance)
+                if room < YIELD_DECIDE_AT or room < v * v / (2 * FIRM_DECELERATION):
+                    self.cleared.add(index)  # clear at the line (or too late to stop): go
+                    return math.inf
+            # slow enough to stop gently at the line until it is seen to be clear
+            return max(
+                min(
+                    math.sqrt(YIELD_SPEED**2 + 2 * COMFORT_DECELERATION * max(distance, 0.0)),
+                    math.sqrt(2 * YIELD_COMMIT_DECELERATION * max(room, 0.0)),
+                ),
+                YIELD_CREEP_SPEED,
+            )
+        return math.inf
+
+    def going_on_amber(self) -> bool:
+        """True while the next stop line is one the car goes over on amber: it keeps its
+        speed there."""
+        front = self.progress.front_along - STOP_LINE_PASSED
+        upcoming = next((i for i, turn in enumerate(self.path.turns) if turn.at >= front), None)
+        return upcoming is not None and upcoming in self.amber_go
+
+    def clear_to_go(self, snapshot: Any, lead_time: float = 0.0) -> bool:
+        """No vehicle would reach the car's path through the junction before the car, moving
+        on over its line `lead_time` [s] from now, has crossed it (`gap_acceptance`)."""
+        ego = snapshot.ego
+        return crossing_is_clear(
+            self.path,
+            self.progress.front_along,
+            max(ego.speed, 0.0),
+            self.car.length,
+            ego.heading,
+            snapshot.nearby,
+            lead_time,
+        )
+
+
+def link_state(turn: Any, snapshot: Any) -> str | None:
+    """A turn's link state now: its signal's colour where it has one (None while the signal
+    is out of sight), else the link's fixed state from the net."""
+    link = turn.link
+    if link is None:
+        return None
+    if link.tls_id is None:
+        return link.state
+    states = snapshot.signals.get(link.tls_id) if snapshot.signals else None
+    if states is None or not 0 <= link.tls_link_index < len(states):
+        return None
+    return states[link.tls_link_index]
+
+
+def stop_speed(distance: float) -> float:
+    """Speed from which a comfortable stop ends `distance` [m] ahead [m/s]."""
+    return math.sqrt(2 * COMFORT_DECELERATION * max(distance, 0.0))
