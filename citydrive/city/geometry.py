@@ -274,6 +274,22 @@ class RoadGeometry:
         program = programs[min(programs)]
         return tuple(phase.state for phase in program.getPhases())
 
+    def long_signal_phases(self, longer_than: float) -> tuple[tuple[str, float], ...]:
+        """Traffic lights whose first program has a phase longer than `longer_than` [s]:
+        (light id, its longest phase [s]), in net order. Some demo networks hold a light at
+        one colour for 1000 s, meant to be switched by a game."""
+        found = []
+        for tls in self.net.getTrafficLights():
+            programs = tls.getPrograms()
+            if not programs:
+                continue
+            longest = max(
+                (float(p.duration) for p in programs[min(programs)].getPhases()), default=0
+            )
+            if longest > longer_than:
+                found.append((tls.getID(), longest))
+        return tuple(found)
+
     @cached_property
     def traffic_light_positions(self) -> dict[str, tuple[float, float]]:
         """Each traffic light's position (x, y) [m]: the mean of its junctions' centres."""

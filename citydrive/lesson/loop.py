@@ -36,6 +36,8 @@ MAX_ROUTE_LESSON = 3600.0
 """A lesson driven to the end of its route stops after this much simulated time [s]."""
 OFF_ROUTE_LIMIT = 50.0
 """Farther than this from the route's path ends the lesson [m]."""
+LONG_SIGNAL_PHASE = 300.0
+"""A traffic-light phase longer than this gets a notice at the start [s]."""
 TIME_UP = "lesson time of"
 """How the reason of a lesson whose time ran out begins."""
 PAUSED_POLL = 1 / 60
@@ -126,6 +128,10 @@ def run_lesson(
     roads = _route_roads(geometry, route)
     passable = frozenset(road for road in roads if passable_road(geometry, road))
     book = RuleBook(profile, LessonFacts(car.length, car.width, roads, passable))
+    notices = _network_notices(geometry)
+    for notice in notices:
+        if warn:
+            warn(f"note: {notice}")
     log = LessonLog(out_dir)
     log.header(
         {
@@ -134,6 +140,7 @@ def run_lesson(
             "car": car.name,
             "engine": spec.engine,
             "step_s": STEP,
+            **({"notices": list(notices)} if notices else {}),
         }
     )
     info = LessonInfo(spec, car, geometry, tuple(route), control)
@@ -359,6 +366,17 @@ def _wait_while_paused(
         for listener in listeners:
             listener.lesson_paused(t, control.paused_by)
         time.sleep(PAUSED_POLL)
+
+
+def _network_notices(geometry: RoadGeometry) -> list[str]:
+    """What a candidate should know about the network before the lesson: traffic lights with
+    phases longer than `LONG_SIGNAL_PHASE`, where the car may wait at red for minutes."""
+    return [
+        f"traffic light '{tls}' has a phase of {longest:.0f} s (longer than "
+        f"{LONG_SIGNAL_PHASE:.0f} s): a car may wait there for minutes; the network may be "
+        "meant to switch its signal programs from outside"
+        for tls, longest in geometry.long_signal_phases(LONG_SIGNAL_PHASE)
+    ]
 
 
 def _route_roads(geometry: RoadGeometry, route: list[str]) -> tuple[str, ...]:
