@@ -4,11 +4,12 @@
 Usage (from the repository root)::
 
     python tools/network_zoo.py [--networks a,b] [--seeds 1,2,3] [--route-km 3]
-        [--duration 600] [--workers N] [--out DIR] [--json FILE]
+        [--duration S] [--workers N] [--out DIR] [--json FILE]
 
 Builds the zoo (`citydrive.city.zoo`) into ``OUT/networks``, then runs one headless lesson
 per network and seed: a route of ``--route-km`` (or the longest of 3/4, 1/2, 1/3, 1/6 of
-it that the network has), a Civic, 200 vehicles/h of traffic, ``--duration`` seconds. Each
+it that the network has), a Civic, 200 vehicles/h of traffic, driven to the end of the
+route (or for at most ``--duration`` seconds). Each
 lesson runs in its own process (libsumo holds one simulation per process) and keeps its
 files in ``OUT/lessons/<network>-s<seed>/``. Prints a Markdown table of the lessons, one of
 totals per network and a grand total; ``--json`` writes every lesson's row.
@@ -47,7 +48,7 @@ def run_one(task: dict) -> dict:
 
         from citydrive.city import RoadGeometry
         from citydrive.lesson.loop import run_lesson
-        from citydrive.lesson.spec import LessonSpec
+        from citydrive.lesson.spec import spot_lesson
 
         net = Path(task["net"])
         geometry = RoadGeometry.load(net)
@@ -62,14 +63,9 @@ def run_one(task: dict) -> dict:
             break
         else:
             raise no_route
-        spec = LessonSpec(
-            name=f"Drive on {net.name}",
-            network=net.resolve(),
-            route_edges=None,
-            route_length=row["asked_m"],
-            car="civic",
-            traffic_vph=200.0,
-        ).with_overrides(seed=task["seed"], duration=task["duration"])
+        spec = spot_lesson(net, row["asked_m"], task["seed"]).with_overrides(
+            duration=task["duration"]
+        )
         out = Path(task["out_dir"])
         started = time.perf_counter()
         run_lesson(spec, out)
@@ -249,7 +245,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--networks", help="comma-separated zoo names (default: all)")
     parser.add_argument("--seeds", default="1,2,3", help="comma-separated lesson seeds")
     parser.add_argument("--route-km", type=float, default=3.0, help="route length [km]")
-    parser.add_argument("--duration", type=float, default=600.0, help="lesson length [s]")
+    parser.add_argument(
+        "--duration", type=float, help="longest lesson [s] (default: to the end of the route)"
+    )
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="networks and lessons")
     parser.add_argument("--json", type=Path, help="write every lesson's row here")

@@ -15,13 +15,14 @@ import hashlib
 import inspect
 import math
 import os
-import random
 import subprocess
 import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
+
+import numpy as np
 
 from citydrive.city._sumo_home import SUMO_HOME, sumo_binary
 from citydrive.city.errors import CityError
@@ -50,7 +51,8 @@ class Tool:
 
 @dataclass(frozen=True)
 class Write:
-    """A Python step: ``writer(folder, random.Random(seed), **params)`` writes plain XML."""
+    """A Python step: ``writer(folder, np.random.default_rng(seed), **params)`` writes
+    plain XML."""
 
     writer: Callable[..., None]
     params: dict = field(default_factory=dict)
@@ -116,7 +118,12 @@ def _site_grid(folder: Path, columns: int, rows: int, spacing: float, site) -> N
 
 
 def write_roundabout_grid(
-    folder: Path, rng: random.Random, *, grid: tuple[int, int, float], rings: tuple, radius: float
+    folder: Path,
+    rng: np.random.Generator,
+    *,
+    grid: tuple[int, int, float],
+    rings: tuple,
+    radius: float,
 ) -> None:
     """A street grid (columns, rows, spacing [m]) where the `rings` sites (i, j) are
     roundabouts: 8 nodes on a circle of `radius` [m] joined by one-way anticlockwise
@@ -136,9 +143,14 @@ def write_roundabout_grid(
 
 
 def write_cluster_grid(
-    folder: Path, rng: random.Random, *, grid: tuple[int, int, float], square: tuple, gap: tuple,
+    folder: Path,
+    rng: np.random.Generator,
+    *,
+    grid: tuple[int, int, float],
+    square: tuple,
+    gap: tuple,
     shares: tuple[float, float],
-) -> None:  # fmt: skip
+) -> None:
     """A street grid (columns, rows, spacing [m]) drawn the way OpenStreetMap often has it:
     a share `shares[0]` of the inner sites are four nodes on a jittered square, its side
     drawn from `square` (min, max) [m], joined by two-way edges [SLOW_SPEED]; a share
@@ -165,7 +177,7 @@ def write_cluster_grid(
 
 
 def write_mixed_junctions(
-    folder: Path, rng: random.Random, *, source: str, edges: str, target: str, types: dict
+    folder: Path, rng: np.random.Generator, *, source: str, edges: str, target: str, types: dict
 ) -> None:
     """Copy the plain node file `source` to `target`, giving each node with three or more
     neighbours (in the edge file `edges`) a junction type drawn from `types` (type: weight)."""
@@ -176,7 +188,8 @@ def write_mixed_junctions(
     tree = ET.parse(folder / source)
     for node in sorted(tree.getroot().iter("node"), key=lambda n: n.get("id")):
         if len(neighbours.get(node.get("id"), ())) >= 3:
-            node.set("type", rng.choices(list(types), list(types.values()))[0])
+            weights = np.array(list(types.values()), dtype=float)
+            node.set("type", str(rng.choice(list(types), p=weights / weights.sum())))
     tree.write(folder / target, encoding="utf-8", xml_declaration=True)
 
 
@@ -257,7 +270,7 @@ def build_network(recipe: ZooNetwork, folder: Path, seed: int = 1) -> Path:
             if isinstance(step, Tool):
                 _run_tool(step.command, Path(work), seed, recipe.name)
             else:
-                step.writer(Path(work), random.Random(seed), **step.params)
+                step.writer(Path(work), np.random.default_rng(seed), **step.params)
         if not (Path(work) / NET_FILE).is_file():
             raise ZooBuildError(f"zoo network '{recipe.name}': no step wrote {NET_FILE}")
         (Path(work) / NET_FILE).replace(target)  # atomic: a reader never sees half a file

@@ -13,7 +13,7 @@ from citydrive.cli.server_commands import add_serve_arguments, lesson_speed, sta
 from citydrive.lesson.catalogue import find_lesson, lesson_files
 from citydrive.lesson.engines import ENGINE_NAMES
 from citydrive.lesson.loop import LessonOutcome, run_lesson
-from citydrive.lesson.spec import MISBEHAVIOURS, LessonSpec, load_lesson
+from citydrive.lesson.spec import MISBEHAVIOURS, LessonSpec, load_lesson, spot_lesson
 from citydrive.report import ReportListener, default_db_path
 
 
@@ -31,7 +31,9 @@ def register(commands) -> None:
     run.add_argument("--car", help="car name or YAML path")
     run.add_argument("--engine", choices=ENGINE_NAMES)
     run.add_argument("--gearbox", choices=("manual", "automatic"))
-    run.add_argument("--seed", type=int, help="seed of SUMO and of every random draw")
+    run.add_argument(
+        "--seed", type=int, help="seed of SUMO, of the background traffic and of every random draw"
+    )
     run.add_argument("--duration", type=float, help="lesson length [s]; default: the route's end")
     run.add_argument(
         "--headless", action="store_true", help="no window: the lesson's driver drives"
@@ -78,14 +80,7 @@ def lesson_from_args(args: argparse.Namespace) -> LessonSpec:
     if args.network is not None:
         if not args.network.is_file():
             raise ValueError(f"{args.network}: expected an existing SUMO network file")
-        spec = LessonSpec(
-            name=f"Drive on {args.network.name}",
-            network=args.network.resolve(),
-            route_edges=None,
-            route_length=args.route_km * 1000.0,
-            car="civic",
-            traffic_vph=200.0,
-        )
+        spec = spot_lesson(args.network, args.route_km * 1000.0)
     else:
         spec = find_lesson(args.lesson)
     return spec.with_overrides(

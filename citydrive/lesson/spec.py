@@ -112,6 +112,25 @@ class LessonSpec:
         }
 
 
+SPOT_LESSON_TRAFFIC = 200.0
+"""Background traffic of a lesson made on the spot on a network [vehicles/h]."""
+
+
+def spot_lesson(network: Path, route_length: float, seed: int = 1) -> LessonSpec:
+    """A lesson made on the spot on any SUMO network: a route of `route_length` [m] and
+    the background traffic both drawn from `seed`, a Civic, driven to the end of the route."""
+    return LessonSpec(
+        name=f"Drive on {network.name}",
+        network=network.resolve(),
+        route_edges=None,
+        route_length=route_length,
+        car="civic",
+        traffic_vph=SPOT_LESSON_TRAFFIC,
+        traffic_seed=seed,
+        seed=seed,
+    )
+
+
 def load_lesson(path: str | Path) -> LessonSpec:
     """Read and validate a lesson file."""
     path = Path(path)
