@@ -29,6 +29,10 @@ rear axle) with a margin [m]."""
 TURN_RADIUS_MARGIN = 1.35
 """A path's tightest curve over the car's own turning circle [-]: room for the steering to
 catch up."""
+LANE_SHIFT = 0.5
+"""Easing moves a point on a lane at most this far, keeping a car inside its lane [m]."""
+JUNCTION_SHIFT = 2.0
+"""... and a point inside a junction at most this far [m]."""
 EASING_ROUNDS = 400
 """Most rounds of easing a path's tight curves [-]."""
 EASING_REACH = 4
@@ -81,6 +85,7 @@ class RoutePath:
         self.edges = tuple(edges)
         plan = plan_lanes(geometry, self.edges)
         points: list[np.ndarray] = []
+        shifts: list[np.ndarray] = []
         limits: list[np.ndarray] = []
         places: list[str] = []
         turn_marks: list[tuple[int, Connection]] = []
@@ -101,6 +106,7 @@ class RoutePath:
                 start = min(int(_change_start(entry) / POINT_SPACING), len(shape) - 1)
                 change_marks.append((count + start, side))
             points.append(shape)
+            shifts.append(np.zeros(len(shape), dtype=bool))
             limits.append(np.full(len(shape), limit))
             places += [self.edges[index]] * len(shape)
             count += len(shape)
@@ -112,10 +118,14 @@ class RoutePath:
                 # the higher of the two roads' limits: never SUMO's internal junction speed
                 after = geometry.speed_limit(step.link.to_lane)
                 points.append(crossing)
+                shifts.append(np.ones(len(crossing), dtype=bool))
                 limits.append(np.full(len(crossing), max(limit, after)))
                 places += [step.link.junction_id] * len(crossing)
                 count += len(crossing)
-        raw = _ease_curves(np.vstack(points), 1.0 / turn_radius)
+        in_junction = np.concatenate(shifts)
+        raw = _ease_curves(
+            np.vstack(points), 1.0 / turn_radius, np.where(in_junction, JUNCTION_SHIFT, LANE_SHIFT)
+        )
         steps = np.hypot(*np.diff(raw, axis=0).T)
         keep = np.concatenate([[True], steps > 1e-6])
         kept_index = np.cumsum(keep) - 1  # raw index -> index among the kept points
@@ -257,11 +267,12 @@ def _crossing(geometry: RoadGeometry, link, start: np.ndarray) -> np.ndarray:
     return resampled[1:-1] if len(resampled) > 2 else resampled[1:1]
 
 
-def _ease_curves(points: np.ndarray, max_curvature: float) -> np.ndarray:
+def _ease_curves(points: np.ndarray, max_curvature: float, max_shift: np.ndarray) -> np.ndarray:
     """The line with every curve tighter than `max_curvature` [1/m] eased: points there and
     a few either side are pulled towards their neighbours' mean, round after round, until
-    none is too tight (the curve then starts earlier and ends later, like a driver's). The
-    first and last points stay put."""
+    none is too tight (the curve then starts earlier and ends later, like a driver's), but
+    no point further than its `max_shift` [m] from where it was, so the car keeps to its
+    lane and to the junction. The first and last points stay put."""
     eased = points.copy()
     for _ in range(EASING_ROUNDS):
         tight = _curvature(eased) > max_curvature
@@ -271,7 +282,10 @@ def _ease_curves(points: np.ndarray, max_curvature: float) -> np.ndarray:
         near[0] = near[-1] = False
         mean = eased.copy()
         mean[1:-1] = 0.5 * eased[1:-1] + 0.25 * (eased[:-2] + eased[2:])
-        eased[near] = mean[near]
+        moved = mean[near] - points[near]
+        shift = np.hypot(moved[:, 0], moved[:, 1])
+        scale = np.minimum(1.0, max_shift[near] / np.maximum(shift, 1e-9))
+        eased[near] = points[near] + moved * scale[:, None]
     return eased
 
 
