@@ -8,6 +8,7 @@ the ones seen on the last tick before the stop line.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -35,6 +36,8 @@ class _Inside:
     from_lane: LaneInfo | None
     entered_at: float
     signal_states: Mapping[str, str]
+    stop_line: tuple[float, float, float, float] | None
+    """(x, y) of the stop line crossed and the unit direction of its lane there."""
 
 
 class JunctionTracker:
@@ -128,9 +131,29 @@ class JunctionTracker:
             direction=used.direction if used is not None else None,
             tls_id=connection.tls_id if connection is not None else None,
             via_lane=via_lane if via_lane else (used.via_lane if used is not None else None),
+            tls_link_index=connection.tls_link_index if connection is not None else -1,
         )
-        self._inside = _Inside(entry, from_lane, t, self._last_signals)
+        self._inside = _Inside(entry, from_lane, t, self._last_signals, _stop_line(from_lane))
         return entry
+
+    @property
+    def entry(self) -> JunctionEntry | None:
+        """The entry into the junction the ego is in, None outside junctions."""
+        return self._inside.entry if self._inside is not None else None
+
+    @property
+    def last_road_lane(self) -> LaneInfo | None:
+        """The normal lane the ego was last on."""
+        return self._last_lane
+
+    def past_stop_line(self, front_x: float, front_y: float) -> float | None:
+        """Inside a junction entered from a lane: how far the front bumper (`front_x`,
+        `front_y` [m]) is beyond that lane's stop line, along the lane [m]; else None."""
+        inside = self._inside
+        if inside is None or inside.stop_line is None:
+            return None
+        x, y, ux, uy = inside.stop_line
+        return (front_x - x) * ux + (front_y - y) * uy
 
     def _leave(self, lane: LaneInfo) -> JunctionExit:
         inside = self._inside
@@ -165,3 +188,13 @@ class JunctionTracker:
         if inside.entry.via_lane == connection.via_lane:
             return inside.entry.link_state
         return None
+
+
+def _stop_line(lane: LaneInfo | None) -> tuple[float, float, float, float] | None:
+    if lane is None or len(lane.shape) < 2:
+        return None
+    (x0, y0), (x1, y1) = lane.shape[-2], lane.shape[-1]
+    length = math.hypot(x1 - x0, y1 - y0)
+    if length <= 0.0:
+        return None
+    return (x1, y1, (x1 - x0) / length, (y1 - y0) / length)

@@ -11,6 +11,8 @@ import math
 from citydrive.cars.spec import CarSpec
 from citydrive.city._libsumo import libsumo as ls
 from citydrive.city._libsumo import tc
+from citydrive.city.curvature import CurvatureAhead
+from citydrive.city.drivable_area import drivable_area
 from citydrive.city.ego import (
     EgoBridge,
     EgoReading,
@@ -21,7 +23,16 @@ from citydrive.city.ego import (
 from citydrive.city.footprint import footprint, footprints_overlap
 from citydrive.city.geometry import DIRECTION_PREFERENCE, LaneInfo, RoadGeometry
 from citydrive.city.junction_events import JunctionTracker, LinkSighting
-from citydrive.city.snapshot import Leader, NearbyVehicle, NextSignal, NextStop, WorldSnapshot
+from citydrive.city.junction_foes import FOE_LOOKAHEAD, JunctionFoeReader
+from citydrive.city.junction_links import JunctionLinks
+from citydrive.city.snapshot import (
+    JunctionFoe,
+    Leader,
+    NearbyVehicle,
+    NextSignal,
+    NextStop,
+    WorldSnapshot,
+)
 from citydrive.physics.types import Indicator, VehicleState
 
 SIGNAL_RADIUS = 150.0
@@ -49,6 +60,11 @@ class SnapshotBuilder:
         self.ego = ego
         self.car = car
         self.junctions = JunctionTracker(geometry)
+        self.area = drivable_area(geometry)
+        self.links = JunctionLinks(geometry)
+        self.foes = JunctionFoeReader(geometry, self.links)
+        self.curves = CurvatureAhead(geometry)
+        self._final_edge = ego.lesson_route[-1] if ego.lesson_route else None
         self._link_tls: dict[tuple[str, str], str | None] = {}
         self._sizes: dict[str, tuple[float, float]] = {}
         self._tls_grid: dict[tuple[int, int], list[tuple[str, float, float]]] = {}
@@ -69,6 +85,9 @@ class SnapshotBuilder:
         front_x, front_y = front_bumper(state.x, state.y, state.heading, self.car.length)
         signals = self._signals_near(front_x, front_y)
         nearby = self._nearby() if reading is not None else ()
+        off_road = self.area.footprint_beyond(
+            footprint(state.x, state.y, state.heading, self.car.length, self.car.width)
+        )
         if lane is None or reading is None:
             entry, _ = self.junctions.update(t, None, 0.0, front_x, front_y, (), None, signals)
             return WorldSnapshot(
@@ -91,6 +110,9 @@ class SnapshotBuilder:
                 collisions=self._collisions(state, nearby),
                 signals=signals,
                 route_edges_ahead=route_ahead,
+                off_road_distance=off_road,
+                past_stop_line=self.junctions.past_stop_line(front_x, front_y),
+                junction_foes=self._foes(None, None, nearby, signals),
             )
         heading_error = wrap_angle(
             state.heading - heading_from_sumo_angle(ls.lane.getAngle(lane.id, reading.lane_pos))
@@ -117,6 +139,12 @@ class SnapshotBuilder:
         # SUMO's leader is ahead of the front bumper in the lane's direction: right only for
         # a car facing and driving that way.
         along_lane = abs(heading_error) < WRONG_WAY_HEADING_ERROR and state.speed >= 0.0
+        if lane.is_internal:
+            following = self.links.lanes_after(lane.id)
+        elif choice is not None:
+            following = (*self.links.chain(choice.via_lane), choice.to_lane)
+        else:
+            following = ()
         return WorldSnapshot(
             t=t,
             ego=state,
@@ -127,7 +155,7 @@ class SnapshotBuilder:
             lateral_offset=reading.lateral_offset,
             heading_error=heading_error,
             lane_width=lane.width,
-            speed_limit=lane.speed_limit,
+            speed_limit=self._limit(lane),
             next_stop=next_stop,
             next_signal=self._next_signal(),
             junction_entry=entry,
@@ -139,6 +167,11 @@ class SnapshotBuilder:
             collisions=self._collisions(state, nearby),
             signals=signals,
             route_edges_ahead=route_ahead,
+            off_road_distance=off_road,
+            past_stop_line=self.junctions.past_stop_line(front_x, front_y),
+            junction_foes=self._foes(lane, next_stop, nearby, signals),
+            curvature_ahead=self.curves.ahead(lane.id, reading.lane_pos, following),
+            at_route_end=not lane.is_internal and lane.edge_id == self._final_edge,
         )
 
     # --- the ego's lane -----------------------------------------------------------------
@@ -147,6 +180,49 @@ class SnapshotBuilder:
         if reading is None or not reading.lane_id:
             return None
         return self.geometry.lane(reading.lane_id)
+
+    def _limit(self, lane: LaneInfo) -> float | None:
+        """The lane's limit; inside a junction the higher of the limits of the link's
+        incoming and outgoing lanes (SUMO's internal lane speed is a turn's design speed)."""
+        if not lane.is_internal:
+            return lane.speed_limit
+        limit = self.links.speed_limit(lane.id)
+        if limit is None:
+            last = self.junctions.last_road_lane
+            limit = last.speed_limit if last is not None else None
+        return limit
+
+    def _foes(
+        self,
+        lane: LaneInfo | None,
+        next_stop: NextStop | None,
+        nearby: tuple[NearbyVehicle, ...],
+        signals: dict[str, str],
+    ) -> tuple[JunctionFoe, ...]:
+        """Junction foes near a stop line (for the link the ego will most likely use) and
+        inside a junction (for the link it entered over)."""
+        link, state, entry = None, None, self.junctions.entry
+        if lane is not None and not lane.is_internal:
+            if next_stop is None or next_stop.distance >= FOE_LOOKAHEAD:
+                return ()
+            link = next(
+                (
+                    c
+                    for c in self.geometry.connections(lane.id)
+                    if c.via_lane == next_stop.via_lane and c.to_lane == next_stop.lane_after
+                ),
+                None,
+            )
+            state = next_stop.link_state
+        elif lane is not None:
+            link = self.links.link_of(lane.id)
+        elif entry is not None and entry.via_lane is not None:
+            link = self.links.link_of(entry.via_lane)
+        if link is None or not nearby:
+            return ()
+        if state is None and entry is not None and entry.junction_id == link.junction_id:
+            state = entry.link_state
+        return self.foes.read(link.junction_id, link, state, nearby, signals)
 
     def _links(self, lane_id: str, signals: dict[str, str]) -> tuple[LinkSighting, ...]:
         """Links leaving the lane with their current states: a signal's colour from its

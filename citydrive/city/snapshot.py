@@ -74,6 +74,8 @@ class JunctionEntry:
     tls_id: str | None
     via_lane: str | None
     """The internal lane of that link."""
+    tls_link_index: int = -1
+    """Index of that link in the signal's state string, -1 without a signal."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -104,6 +106,22 @@ class Leader:
     """Front bumper of the ego to rear bumper of the leader [m]."""
     speed: float
     """[m/s]"""
+
+
+@dataclass(frozen=True, slots=True)
+class JunctionFoe:
+    """A vehicle whose way across the junction ahead of (or under) the ego crosses or merges
+    with the ego's way, as the net's junction logic says."""
+
+    vehicle_id: str
+    ego_yields: bool
+    """True if the ego's link must give way to the foe's: the foe has priority."""
+    foe_yields: bool
+    """True if the foe's link must give way to the ego's."""
+    foe_distance: float
+    """From the foe's front bumper to its stop line at the junction [m]; negative inside."""
+    link_state: str | None
+    """Current state of the foe's link (one of `LINK_STATES`), None if unknown."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -176,6 +194,20 @@ class WorldSnapshot:
     id -> state string (one character per link, indexed by `NextSignal.link_index`)."""
     route_edges_ahead: tuple[str, ...] = ()
     """The ego's SUMO route from its current edge on."""
+    off_road_distance: float | None = None
+    """How far the farthest corner of the ego's footprint lies beyond the drivable area
+    (car lanes and junctions) [m]: 0 when the car is wholly on it; None if not measured."""
+    past_stop_line: float | None = None
+    """Inside a junction entered from a lane: how far the front bumper is beyond that lane's
+    stop line, along the lane's direction at the line [m]; None elsewhere."""
+    junction_foes: tuple[JunctionFoe, ...] = ()
+    """Vehicles on ways that cross or merge with the ego's at the junction it is in or
+    approaches (near the stop line only)."""
+    curvature_ahead: float | None = None
+    """Tightest curvature of the ego's lanes from just behind it to about 60 m ahead
+    [1/m]; None off road."""
+    at_route_end: bool = False
+    """True on the last edge of the lesson route."""
 
     @property
     def on_road(self) -> bool:

@@ -40,6 +40,9 @@ def tick_record(
         "lane_pos": None if snapshot.lane_pos is None else round(snapshot.lane_pos, 3),
         "offset": None if snapshot.lateral_offset is None else round(snapshot.lateral_offset, 3),
         "limit": None if snapshot.speed_limit is None else round(snapshot.speed_limit, 3),
+        "off_road": None
+        if snapshot.off_road_distance is None
+        else round(snapshot.off_road_distance, 2),
         "leader_gap": None if snapshot.leader is None else round(snapshot.leader.gap, 2),
         "stop": None if stop is None else [round(stop.distance, 2), stop.link_state],
         "events": events,

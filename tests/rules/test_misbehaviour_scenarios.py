@@ -64,6 +64,19 @@ def drift_onset(ticks, edge: str) -> float:
     raise AssertionError("no drift found")
 
 
+def sustained_onset(ticks, condition, duration: float) -> float:
+    """Start of the first stretch of ticks meeting `condition` for at least `duration` [s]."""
+    start = None
+    for tick in ticks:
+        if not condition(tick):
+            start = None
+            continue
+        start = tick["t"] if start is None else start
+        if tick["t"] - start >= duration - 1e-9:
+            return start
+    raise AssertionError("no such stretch")
+
+
 # When each fault happens, read from the log independently of the rules.
 ONSET = {
     "speeding": speeding_onset,
@@ -76,8 +89,8 @@ ONSET = {
     "harsh_braking": lambda ts: 40.0,
     "stop_in_junction": lambda ts: first(ts, lambda t: t["edge"] == "J2" and t["speed"] < 0.5),
     "lane_keeping": lambda ts: drift_onset(ts, "J2_J5"),
-    "hesitation": lambda ts: first(
-        ts, lambda t: t["edge"] == "J1_J2" and t["limit"] and t["speed"] < 0.4 * t["limit"]
+    "hesitation": lambda ts: sustained_onset(
+        ts, lambda t: t["edge"] == "J1_J2" and t["limit"] and t["speed"] < 0.4 * t["limit"], 10.0
     ),
     "stall": lambda ts: first(ts, lambda t: not t["engine_running"]),
     "off_route": lambda ts: first(ts, lambda t: t["edge"] == "J2_J7"),
