@@ -104,6 +104,8 @@ class WindowRule(Rule):
     def __init__(self, facts: LessonFacts, severity: str | None = None, **thresholds: float):
         super().__init__(facts, severity, **thresholds)
         self._pending: Any = None
+        self._pending_worst = 0.0
+        """The worst value since the condition began to hold, before the window opened."""
         self._window: _Window | None = None
         self._clear_since: Any = None
         """The snapshot where the end condition began to hold."""
@@ -129,11 +131,14 @@ class WindowRule(Rule):
                 self._pending = None
                 return []
             if self._pending is None:
-                self._pending = snapshot
+                self._pending, self._pending_worst = snapshot, value
+            self._pending_worst = max(self._pending_worst, value)
             if t - self._pending.t < self.ENTER_AFTER - 1e-9:
                 return []
             start = self._pending
-            self._window = _Window(started=start, odometer=start.ego.odometer, worst=value)
+            self._window = _Window(
+                started=start, odometer=start.ego.odometer, worst=self._pending_worst
+            )
             self._clear_since = None
             self._track(value, snapshot)
             opened = self._close(self._window, snapshot, final=False)

@@ -2,40 +2,38 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 from citydrive.rules.base import Rule, RuleEvent
 
 
 class CollisionRule(Rule):
-    """Reports contact with each other vehicle once within `REPEAT_TIME` / `REPEAT_DISTANCE`;
-    a car standing still (it was hit) is not at fault."""
+    """Reports each contact with another vehicle: contact that goes on from tick to tick (or
+    breaks off for less than `SEPARATION`) is one collision; a new contact after a
+    separation, or with another vehicle, is a new one. A car standing still when the
+    contact begins (it was hit) is not at fault."""
 
     rule_id = "collision"
     default_severity = "dangerous"
     MIN_SPEED = 0.1
     """Below this the ego was standing: it was hit [m/s]."""
-    REPEAT_TIME = 5.0
-    """Contact with the same vehicle this soon is the same incident [s]."""
-    REPEAT_DISTANCE = 5.0
-    """... and so is contact this close to the last one [m]."""
+    SEPARATION = 1.0
+    """Contact with the same vehicle after at least this long without contact is a new
+    collision [s]."""
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)
-        self._last: dict[str, tuple[float, float, float]] = {}
+        self._last_contact: dict[str, float] = {}
+        """Other vehicle -> lesson time of the last tick in contact with it [s]."""
 
     def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
         events = []
         ego = snapshot.ego
         for other in snapshot.collisions:
-            last = self._last.get(other)
-            self._last[other] = (snapshot.t, ego.x, ego.y)
-            if last is not None and (
-                snapshot.t - last[0] < self.REPEAT_TIME
-                or math.hypot(ego.x - last[1], ego.y - last[2]) < self.REPEAT_DISTANCE
-            ):
-                continue
+            last = self._last_contact.get(other)
+            self._last_contact[other] = snapshot.t
+            if last is not None and snapshot.t - last < self.SEPARATION - 1e-9:
+                continue  # the same contact
             if abs(ego.speed) < self.MIN_SPEED:
                 continue
             events.append(

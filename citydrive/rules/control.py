@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from citydrive.rules.base import Rule, RuleEvent, WindowRule, _Window
@@ -78,38 +79,102 @@ class StallRule(Rule):
 
 
 class HesitationRule(WindowRule):
-    """Far below the limit on a free road, away from junctions, for long."""
+    """Far below the speed the road allows, for long, where nothing else sets the pace.
+
+    The road allows the lower of the limit and the comfortable speed of the tightest curve
+    ahead, sqrt(`LATERAL_ACCELERATION` / curvature). The rule rests where something else
+    sets the pace: a leader within `LEADER_HEADWAY` at that speed, a junction or a stop line
+    near; before the car's first move-off; and once the car has stopped on the last edge of
+    the route. Slower traffic ahead going the car's way lowers the allowed speed to its own."""
 
     rule_id = "hesitation"
     default_severity = "minor"
     SPEED_SHARE = 0.4
-    """Under this share of the limit is too slow [-]."""
-    FREE_GAP = 50.0
-    """No leader this close: the road is free [m]."""
+    """Under this share of the speed the road allows is too slow [-]."""
+    LATERAL_ACCELERATION = 2.0
+    """Comfortable sideways acceleration in a curve [m/s^2]."""
+    LEADER_HEADWAY = 4.0
+    """A vehicle ahead closer than this many seconds at the allowed speed sets the pace [s]."""
+    TRAFFIC_RANGE = 60.0
+    """Vehicles going the car's way up to this far ahead are its traffic [m] ..."""
+    TRAFFIC_SIDE = 8.0
+    """... within this far to either side [m]."""
+    TRAFFIC_HEADING = math.radians(45.0)
+    """... and heading within this of the car's heading [rad]."""
     JUNCTION_CLEAR = 40.0
     """No stop line this close [m]."""
+    MOVED_OFF = 0.5
+    """The car has moved off once it went faster than this [m/s]."""
     ENTER_AFTER = 10.0
     EXIT_AFTER = 2.0
 
-    def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
+    def __init__(self, *args: Any, **kwargs: Any):
+        super().__init__(*args, **kwargs)
+        self._moved_off = False
+        self._arrived_on: str | None = None
+        """The last route edge, once the car stopped on it."""
+        self._allowed: float | None = None
+
+    def allowed_speed(self, snapshot: Any) -> float | None:
+        """The speed the road allows [m/s]: the limit, or less in a tight curve ahead."""
         limit = snapshot.speed_limit
-        free = (
-            limit is not None
-            and not snapshot.in_junction
-            and snapshot.lane_id is not None
-            and (snapshot.leader is None or snapshot.leader.gap > self.FREE_GAP)
-            and (snapshot.next_stop is None or snapshot.next_stop.distance > self.JUNCTION_CLEAR)
-        )
-        if not free:
+        curvature = getattr(snapshot, "curvature_ahead", None)
+        if limit is not None and curvature:
+            limit = min(limit, math.sqrt(self.LATERAL_ACCELERATION / curvature))
+        return limit
+
+    def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
+        speed = abs(snapshot.ego.speed)
+        self._moved_off = self._moved_off or speed > self.MOVED_OFF
+        if getattr(snapshot, "at_route_end", False) and speed < self.MOVED_OFF:
+            self._arrived_on = snapshot.edge_id
+        allowed = self.allowed_speed(snapshot)
+        if allowed is not None:
+            traffic = self._traffic_speed(snapshot)
+            allowed = allowed if traffic is None else min(allowed, traffic)
+        if allowed is None or self._resting(snapshot, allowed):
             return False, True, 0.0
-        share = abs(snapshot.ego.speed) / limit
+        self._allowed = allowed
+        share = speed / allowed
         return share < self.SPEED_SHARE, share >= self.SPEED_SHARE, self.SPEED_SHARE - share
+
+    def _resting(self, snapshot: Any, allowed: float) -> bool:
+        """True where the rule does not judge (see the class)."""
+        stop, leader = snapshot.next_stop, snapshot.leader
+        return (
+            allowed <= 0.0
+            or not self._moved_off
+            or (self._arrived_on is not None and snapshot.edge_id == self._arrived_on)
+            or snapshot.in_junction
+            or snapshot.lane_id is None
+            or (stop is not None and stop.distance < self.JUNCTION_CLEAR)
+            or (leader is not None and leader.gap < self.LEADER_HEADWAY * allowed)
+        )
+
+    def _traffic_speed(self, snapshot: Any) -> float | None:
+        """Mean speed of the vehicles ahead going the car's way [m/s], None if none."""
+        ego = snapshot.ego
+        c, s = math.cos(ego.heading), math.sin(ego.heading)
+        speeds = []
+        for v in snapshot.nearby:
+            dx, dy = v.x - ego.x, v.y - ego.y
+            ahead, side = dx * c + dy * s, -dx * s + dy * c
+            turn = math.atan2(math.sin(v.heading - ego.heading), math.cos(v.heading - ego.heading))
+            if (
+                0.0 < ahead < self.TRAFFIC_RANGE
+                and abs(side) < self.TRAFFIC_SIDE
+                and abs(turn) < self.TRAFFIC_HEADING
+            ):
+                speeds.append(v.speed)
+        return sum(speeds) / len(speeds) if speeds else None
 
     def threshold_value(self, snapshot: Any) -> float:
         return self.SPEED_SHARE
 
     def track(self, window: _Window, snapshot: Any) -> None:
-        window.context["unit"] = "share of the limit missing"
+        window.context["unit"] = "share of the allowed speed missing"
+        if self._allowed is not None:
+            window.context.setdefault("allowed_kmh", round(self._allowed * 3.6, 1))
 
     def describe(self, window: _Window, end: Any) -> tuple[str, str]:
         return (
@@ -140,10 +205,20 @@ class RouteRule(Rule):
         self._off_since = self._off_since or snapshot
         if self._reported or snapshot.t - self._off_since.t < self.GRACE:
             return []
+        return [self._report(edge)]
+
+    def finish(self, snapshot: Any) -> list[RuleEvent]:
+        """A lesson that ends with the car off its route (it left the route too far) gets
+        the advice even before `GRACE` is over."""
+        if self._off_since is None or self._reported:
+            return []
+        return [self._report(self._off_since.edge_id)]
+
+    def _report(self, edge: str) -> RuleEvent:
         self._reported = True
         violation = self.violation(
             self._off_since,
             context={"unit": ""},
             message=f"You left the lesson route onto {edge}.",
         )
-        return [RuleEvent(violation, final=True)]
+        return RuleEvent(violation, final=True)

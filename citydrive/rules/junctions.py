@@ -60,7 +60,10 @@ class StopSignRule(Rule):
 
 
 class YieldRule(Rule):
-    """Entering over a minor link while a vehicle with priority had to brake hard for the car."""
+    """Entering a junction over a link that gives way (`YIELD_STATES`) when a road user
+    with priority over the car's way, on a way that crosses or merges with it and near the
+    conflict, began to brake hard only after the car had crossed its stop line: the car made
+    it brake. Foes and who gives way to whom come from the snapshot's `junction_foes`."""
 
     rule_id = "failure_to_yield"
     default_severity = "serious"
@@ -71,44 +74,46 @@ class YieldRule(Rule):
     WATCH_TIME = 3.0
     """How long after entering the foes are watched [s]."""
     FOE_RANGE = 40.0
-    """Foes this close to the entry point count [m]."""
-    CROSSING_ANGLE = math.radians(30.0)
-    """A foe's heading must differ this much from the car's (not a follower) [rad]."""
+    """Foes this close to the conflict point, and not past it, count [m]."""
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)
-        self._watch: tuple[Any, float] | None = None
+        self._watch: tuple[Any, float, frozenset[str]] | None = None
+        """(entry snapshot, watched until [s], foes already braking hard at the entry)."""
+        self._foes: dict[str, Any] = {}
+        """Priority foes seen since the entry, by vehicle id: their latest record."""
         self._speeds: dict[str, float] = {}
         self._previous_t = 0.0
 
     def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
         dt = snapshot.t - self._previous_t
         self._previous_t = snapshot.t
-        entry = snapshot.junction_entry
-        if entry is not None and entry.link_state in YIELD_STATES:
-            self._watch = (snapshot, snapshot.t + self.WATCH_TIME)
         speeds = {v.id: v.speed for v in snapshot.nearby}
         previous, self._speeds = self._speeds, speeds
+        braking = {
+            vid: (previous[vid] - speed) / dt
+            for vid, speed in speeds.items()
+            if vid in previous and dt > 0
+        }
+        entry = snapshot.junction_entry
+        if entry is not None and entry.link_state in YIELD_STATES:
+            already = frozenset(v for v, d in braking.items() if d > self.FOE_DECELERATION)
+            self._watch, self._foes = (snapshot, snapshot.t + self.WATCH_TIME, already), {}
         if self._watch is None:
             return []
-        entered, until = self._watch
-        if snapshot.t > until:
+        entered, until, already = self._watch
+        if snapshot.t > until + 1e-9:
             self._watch = None
             return []
-        ego = entered.ego
-        worst, foe = 0.0, None
-        for vehicle in snapshot.nearby:
-            if vehicle.id not in previous or dt <= 0:
-                continue
-            turn = abs(
-                math.atan2(
-                    math.sin(vehicle.heading - ego.heading), math.cos(vehicle.heading - ego.heading)
-                )
-            )
-            near = math.hypot(vehicle.x - ego.x, vehicle.y - ego.y) < self.FOE_RANGE
-            deceleration = (previous[vehicle.id] - vehicle.speed) / dt
-            if near and turn > self.CROSSING_ANGLE and deceleration > worst:
-                worst, foe = deceleration, vehicle.id
+        for foe in getattr(snapshot, "junction_foes", ()):
+            if foe.ego_yields and not foe.foe_yields:
+                self._foes[foe.vehicle_id] = foe
+        worst, culprit = 0.0, None
+        for vid, foe in self._foes.items():
+            deceleration = braking.get(vid, 0.0)
+            near = 0.0 <= foe.foe_distance < self.FOE_RANGE
+            if near and vid not in already and deceleration > worst:
+                worst, culprit = deceleration, foe
         if worst <= self.FOE_DECELERATION:
             return []
         self._watch = None
@@ -118,9 +123,15 @@ class YieldRule(Rule):
             severity="dangerous" if worst > self.DANGEROUS_DECELERATION else self.severity,
             measured=worst,
             threshold=self.FOE_DECELERATION,
-            context={"junction": junction, "other_vehicle": foe, "unit": "m/s^2 the other braked"},
-            message=f"You did not give way at junction {junction}: vehicle {foe} had to brake "
-            "hard.",
+            context={
+                "junction": junction,
+                "other_vehicle": culprit.vehicle_id,
+                "link_state": entered.junction_entry.link_state,
+                "other_link_state": culprit.link_state,
+                "unit": "m/s^2 the other braked",
+            },
+            message=f"You did not give way at junction {junction}: vehicle "
+            f"{culprit.vehicle_id}, which had priority, had to brake hard.",
         )
         return [RuleEvent(violation, final=True)]
 

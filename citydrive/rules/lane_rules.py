@@ -74,33 +74,37 @@ class WrongWayRule(WindowRule):
 
 
 class OffRoadRule(WindowRule):
-    """No lane under the car: off the carriageway."""
+    """Part of the car beyond the drivable area (lanes a passenger car may use and junction
+    areas; not sidewalks, bike lanes or walking areas) by more than `MARGIN`; one episode
+    with its worst distance, from the snapshot's `off_road_distance`."""
 
     rule_id = "off_road"
     default_severity = "serious"
     MARGIN = 0.5
-    """Beyond half the lane width by this much counts as off road [m]."""
+    """The farthest corner of the car this far beyond the edge of the road counts [m]."""
+    BACK_ON = 0.25
+    """The episode ends once the car is back within this of the edge [m]."""
     ENTER_AFTER = 0.3
     EXIT_AFTER = 1.0
 
     def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
-        if snapshot.lane_id is None:
-            return True, False, self.MARGIN
-        if snapshot.in_junction or snapshot.lateral_offset is None or snapshot.lane_width is None:
-            return False, True, 0.0
-        beyond = abs(snapshot.lateral_offset) - snapshot.lane_width / 2.0
-        return beyond > self.MARGIN, beyond <= 0.0, max(beyond, 0.0)
+        beyond = getattr(snapshot, "off_road_distance", None)
+        if beyond is None:
+            return False, True, 0.0  # not measured: nothing to judge
+        return beyond > self.MARGIN, beyond <= self.BACK_ON, beyond
 
     def threshold_value(self, snapshot: Any) -> float:
         return self.MARGIN
 
     def track(self, window: _Window, snapshot: Any) -> None:
-        window.context["unit"] = "m beyond the lane edge"
+        window.context["unit"] = "m beyond the edge of the road"
 
     def describe(self, window: _Window, end: Any) -> tuple[str, str]:
         distance = end.ego.odometer - window.odometer
-        where = window.started.edge_id or "the road"
-        return self.severity, f"You left the road on {where} for {distance:.0f} m."
+        return (
+            self.severity,
+            f"You drove {window.worst:.1f} m beyond the edge of the road for {distance:.0f} m.",
+        )
 
 
 class LaneKeepingRule(WindowRule):

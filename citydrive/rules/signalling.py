@@ -24,6 +24,10 @@ class IndicatorRule(Rule):
     """Standing this long away from junctions and traffic, then moving, is moving off [s]."""
     MOVING_SPEED = 0.5
     """[m/s]"""
+    LANE_CHANGE_HYSTERESIS = 0.5
+    """A lane change counts once the front bumper is this far inside the new lane [m]."""
+    SWERVE_TIME = 5.0
+    """Back into the lane left without signalling within this is one swerve, one fault [s]."""
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)
@@ -31,6 +35,11 @@ class IndicatorRule(Rule):
         self._since: tuple[float, float] = (0.0, 0.0)
         self._at_entry: tuple[str, float, float] | None = None
         self._last_lane: tuple[str, str, int] | None = None
+        """The lane the car is counted in: (lane id, edge, index)."""
+        self._crossing: tuple[str, bool] | None = None
+        """The lane the front has crossed into, and whether the change was signalled then."""
+        self._swerve: tuple[tuple[str, int, int], float] | None = None
+        """The last unsignalled change ((edge, from index, to index), when [s])."""
         self._standing_since: float | None = 0.0
 
     def _held(self, side: str, t: float, odometer: float) -> bool:
@@ -73,23 +82,39 @@ class IndicatorRule(Rule):
         return events
 
     def _lane_change(self, snapshot: Any) -> list[RuleEvent]:
+        """A lane change counts once the front is `LANE_CHANGE_HYSTERESIS` inside the new
+        lane, judged by the indicator when it crossed the line; going back to the lane just
+        left within `SWERVE_TIME` of an unsignalled change is the same swerve."""
         lane = snapshot.lane_id
         if lane is None or snapshot.in_junction:
             return []
         edge, index = lane.rsplit("_", 1)
-        current = (lane, edge, int(index)) if index.isdigit() else None
-        previous, self._last_lane = self._last_lane, current
-        if current is None or previous is None or previous[1] != edge or previous[2] == current[2]:
+        if not index.isdigit():
             return []
-        needed = "left" if current[2] > previous[2] else "right"
-        if self._held(needed, snapshot.t, snapshot.ego.odometer):
+        current = (lane, edge, int(index))
+        committed = self._last_lane
+        if committed is None or committed[1] != edge or committed[2] == current[2]:
+            self._last_lane, self._crossing = current, None
             return []
+        needed = "left" if current[2] > committed[2] else "right"
+        if self._crossing is None or self._crossing[0] != lane:
+            self._crossing = (lane, self._held(needed, snapshot.t, snapshot.ego.odometer))
+        offset, width = snapshot.lateral_offset, snapshot.lane_width
+        if offset is not None and width and abs(offset) > width / 2 - self.LANE_CHANGE_HYSTERESIS:
+            return []  # not yet well into the new lane
+        signalled = self._crossing[1]
+        self._last_lane, self._crossing = current, None
+        swerve, self._swerve = self._swerve, None
+        back = swerve is not None and swerve[0] == (edge, current[2], committed[2])
+        if signalled or (back and snapshot.t - swerve[1] <= self.SWERVE_TIME + 1e-9):
+            return []
+        self._swerve = ((edge, committed[2], current[2]), snapshot.t)
         return [
             self._fault(
                 snapshot,
                 0.0,
                 f"You changed lanes to the {needed} on {edge} without indicating.",
-                {"from_lane": previous[0], "to_lane": lane},
+                {"from_lane": committed[0], "to_lane": lane},
             )
         ]
 

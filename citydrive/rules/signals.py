@@ -1,4 +1,4 @@
-"""Traffic lights: red (rear over the stop line on red) and amber when it could have stopped."""
+"""Traffic lights: red (over the stop line on red) and amber when it could have stopped."""
 
 from __future__ import annotations
 
@@ -11,15 +11,20 @@ AMBER_STATES = ("y", "Y")
 
 
 class RedLightRule(Rule):
-    """Entering a junction over a link showing red or red-amber; it counts once the rear of
-    the car has crossed the stop line (one event per signal passage)."""
+    """Crossing the stop line over a link showing red or red-amber: it counts once the
+    front of the car is `OVER_LINE` beyond the line, moving or standing, or has crossed the
+    junction (one event per signal passage). A car that creeps less far over the line and
+    backs out, or waits there until its link is no longer red, is not at fault."""
 
     rule_id = "red_light"
     default_severity = "serious"
+    OVER_LINE = 2.0
+    """The front bumper this far beyond the stop line has crossed it [m]."""
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)
         self._armed: tuple[Any, float] | None = None
+        """(snapshot of the entry on red, odometer then [m])."""
 
     def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
         entry = snapshot.junction_entry
@@ -28,12 +33,19 @@ class RedLightRule(Rule):
         if self._armed is None:
             return []
         entered, odometer = self._armed
-        if abs(snapshot.ego.odometer - odometer) < self.facts.car_length:
-            if not snapshot.in_junction and snapshot.junction_exit is None:
-                self._armed = None  # backed out behind the line
+        entry = entered.junction_entry
+        exit_ = snapshot.junction_exit
+        if exit_ is not None and exit_.to_lane == entry.from_lane:
+            self._armed = None  # backed out onto its lane
+            return []
+        over = self._over_line(snapshot, odometer)
+        if exit_ is None and (over is None or over < self.OVER_LINE):
+            if over is None and not snapshot.in_junction:
+                self._armed = None  # back behind the line
+            elif not self._still_red(snapshot, entry):
+                self._armed = None  # waited over the line until it could go
             return []
         self._armed = None
-        entry = entered.junction_entry
         return [
             RuleEvent(
                 self.violation(
@@ -43,6 +55,7 @@ class RedLightRule(Rule):
                         "junction": entry.junction_id,
                         "tls": entry.tls_id,
                         "signal": entry.link_state,
+                        "over_line_m": None if over is None else round(over, 2),
                         "unit": "m/s when crossing",
                     },
                     message=f"You crossed the stop line at junction {entry.junction_id} on red.",
@@ -50,6 +63,25 @@ class RedLightRule(Rule):
                 final=True,
             )
         ]
+
+    @staticmethod
+    def _over_line(snapshot: Any, odometer: float) -> float | None:
+        """How far the front is beyond the line [m]: from the snapshot, or failing that (a
+        snapshot that does not say) the distance driven since the entry inside the junction;
+        None when neither tells."""
+        over = getattr(snapshot, "past_stop_line", None)
+        if over is None and snapshot.in_junction:
+            over = abs(snapshot.ego.odometer - odometer)
+        return over
+
+    @staticmethod
+    def _still_red(snapshot: Any, entry: Any) -> bool:
+        """True unless the signal states show the entry's link no longer red."""
+        index = getattr(entry, "tls_link_index", -1)
+        states = snapshot.signals.get(entry.tls_id) if snapshot.signals else None
+        if states is None or not 0 <= index < len(states):
+            return True
+        return states[index] in RED_STATES
 
 
 class AmberRule(Rule):

@@ -29,13 +29,24 @@ class SpeedingRule(WindowRule):
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)
         self._road_limit: float | None = None
+        """The limit of the last road (not junction) the car was on [m/s]."""
+        self._limit_now: float | None = None
 
     def _limit(self, snapshot: Any) -> float | None:
-        # Inside a junction SUMO's lane speed is the turn's design speed, not a limit: keep
-        # the limit of the road the car came from.
-        if snapshot.speed_limit is not None and not snapshot.in_junction:
-            self._road_limit = snapshot.speed_limit
-        return self._road_limit
+        """The limit now [m/s]. Inside a junction the snapshot gives the higher of the
+        limits of the roads the car comes from and goes into; it is never taken below the
+        limit of the road the car came from (a log that has SUMO's internal-lane speed, a
+        turn's design speed, is no limit)."""
+        limit = snapshot.speed_limit
+        if snapshot.in_junction:
+            if limit is None or (self._road_limit is not None and limit < self._road_limit):
+                limit = self._road_limit
+        elif limit is not None:
+            self._road_limit = limit
+        else:
+            limit = self._road_limit
+        self._limit_now = limit
+        return limit
 
     def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
         limit = self._limit(snapshot)
@@ -48,11 +59,11 @@ class SpeedingRule(WindowRule):
 
     def threshold_value(self, snapshot: Any) -> float:
         """The excess over the limit that is tolerated [m/s], in the unit of `measured`."""
-        limit = self._road_limit or 0.0
+        limit = self._limit_now or 0.0
         return max(self.TOLERANCE_ABSOLUTE, self.TOLERANCE_RELATIVE * limit)
 
     def track(self, window: _Window, snapshot: Any) -> None:
-        window.context.setdefault("limit_kmh", round((self._road_limit or 0.0) * 3.6, 1))
+        window.context.setdefault("limit_kmh", round((self._limit_now or 0.0) * 3.6, 1))
         window.context["unit"] = "m/s over the limit"
 
     def describe(self, window: _Window, end: Any) -> tuple[str, str]:

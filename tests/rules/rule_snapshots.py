@@ -7,6 +7,7 @@ from dataclasses import replace
 from citydrive.city.snapshot import (
     JunctionEntry,
     JunctionExit,
+    JunctionFoe,
     Leader,
     NearbyVehicle,
     NextStop,
@@ -79,6 +80,12 @@ def leader(gap: float, speed: float) -> Leader:
 
 def vehicle(name: str, x: float, y: float, heading: float, speed: float) -> NearbyVehicle:
     return NearbyVehicle(name, x, y, heading, speed, 4.5, 1.8, 0)
+
+
+def foe(name: str, distance: float, priority: bool = True, state: str = "M") -> JunctionFoe:
+    """A vehicle on a way that crosses the ego's, `distance` [m] from its stop line; with
+    `priority` the ego's link gives way to it."""
+    return JunctionFoe(name, priority, not priority, distance, state)
 
 
 def drive(rule, snapshots, controls=None) -> list:

@@ -84,7 +84,7 @@ ONSET = {
     "stop_sign": lambda ts: entry_time(ts, "J14"),
     "indicator": lambda ts: exit_time(ts, "J2"),
     "wrong_way": lambda ts: first(ts, lambda t: (t["lane"] or "").startswith("J2_J1")),
-    "off_road": lambda ts: first(ts, lambda t: t["lane"] is None),
+    "off_road": lambda ts: first(ts, lambda t: (t["off_road"] or 0.0) > 0.5),
     "following_distance": tailgate_onset,
     "harsh_braking": lambda ts: 40.0,
     "stop_in_junction": lambda ts: first(ts, lambda t: t["edge"] == "J2" and t["speed"] < 0.5),

@@ -6,7 +6,7 @@ import dataclasses
 import math
 
 import pytest
-from rule_snapshots import drive, entry, in_junction, leader, leaving, snap, stop, vehicle
+from rule_snapshots import drive, entry, foe, in_junction, leader, leaving, snap, stop, vehicle
 
 from citydrive.city.snapshot import NearbyVehicle
 from citydrive.physics import Controls
@@ -159,9 +159,10 @@ def test_following_distance_needs_a_close_leader_for_long():
 
 def test_off_road_and_lane_keeping():
     off = [
-        snap(0.1 * (i + 1), 8.0, lane_id=None, edge_id=None, lateral_offset=None) for i in range(20)
+        snap(0.1 * (i + 1), 8.0, lane_id=None, edge_id=None, off_road_distance=2.0)
+        for i in range(20)
     ]
-    back = [snap(2.1 + 0.1 * i, 8.0) for i in range(20)]
+    back = [snap(2.1 + 0.1 * i, 8.0, off_road_distance=0.0) for i in range(20)]
     found = drive(OffRoadRule(FACTS), off + back)
     assert len(found) == 1 and found[0].rule == "off_road"
     drifting = [snap(0.1 * (i + 1), 10.0, lateral_offset=0.9) for i in range(30)]
@@ -199,6 +200,7 @@ def test_indicator_before_turns_and_lane_changes():
 def test_failure_to_yield_when_a_priority_foe_brakes_hard():
     def passage(foe_deceleration: float):
         rule = YieldRule(FACTS)
+        foes = (foe("foe", 20.0),)
         ticks = [snap(0.9, 4.0, nearby=(vehicle("foe", 20.0, 0.0, math.pi / 2, 12.0),))]
         ticks += [
             in_junction(
@@ -206,6 +208,7 @@ def test_failure_to_yield_when_a_priority_foe_brakes_hard():
                 4.0,
                 junction_entry=entry("m"),
                 nearby=(vehicle("foe", 20.0, 1.0, math.pi / 2, 12.0),),
+                junction_foes=foes,
             )
         ]
         speed = 12.0
@@ -213,7 +216,10 @@ def test_failure_to_yield_when_a_priority_foe_brakes_hard():
             speed = max(speed - foe_deceleration * 0.1, 0.0)
             ticks.append(
                 in_junction(
-                    1.0 + 0.1 * i, 4.0, nearby=(vehicle("foe", 20.0, 1.0 + i, math.pi / 2, speed),)
+                    1.0 + 0.1 * i,
+                    4.0,
+                    nearby=(vehicle("foe", 20.0, 1.0 + i, math.pi / 2, speed),),
+                    junction_foes=foes,
                 )
             )
         return drive(rule, ticks)

@@ -14,7 +14,7 @@ rules:
   failure_to_yield: {severity: serious, mark: red, category: right of way}
   speeding: {mark: yellow, category: speed}
   wrong_way: {severity: serious, mark: red, category: direction of traffic}
-  off_road: {severity: serious, mark: red, category: lane use}
+  off_road: {severity: serious, mark: red, category: lane use, thresholds: {MARGIN: 0.5}}
   lane_keeping: {severity: minor, mark: blue, category: lane use}
   indicator: {severity: minor, mark: yellow, category: signalling}
   following_distance: {severity: minor, mark: yellow, category: following distance}

@@ -12,7 +12,7 @@ rules:
   failure_to_yield: {severity: serious, category: junctions}
   speeding: {category: use of speed}
   wrong_way: {severity: serious, category: positioning}
-  off_road: {severity: serious, category: positioning}
+  off_road: {severity: serious, category: positioning, thresholds: {MARGIN: 0.5}}
   lane_keeping: {severity: minor, category: positioning}
   indicator: {severity: minor, category: signals}
   following_distance: {severity: minor, category: following distance}
