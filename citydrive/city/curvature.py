@@ -23,6 +23,13 @@ BEHIND = 5.0
 """... and from how far behind it (the curve the car is in) [m]."""
 SAME_POINT = 0.05
 """Consecutive points closer than this are one point [m]."""
+WHEELBASE = 2.7
+"""Wheelbase of a passenger car, for the room it sweeps in a bend [m]."""
+BEND_WINDOW = 5.0
+"""For the sweep, a bend is measured as the turning within this arc length [m]."""
+MAX_SWEEP = 1.0
+"""The sweep is at most this: about what a passenger car sweeps beyond its width at full
+lock [m]."""
 
 Point = tuple[float, float]
 
@@ -105,3 +112,52 @@ class CurvatureAhead:
 
 def _length(points: Sequence[Point]) -> float:
     return sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in itertools.pairwise(points))
+
+
+def sweep(curvature: float) -> float:
+    """How much wider than itself a car sweeps in a bend of this `curvature` [1/m]: the
+    rear axle's off-tracking R - sqrt(R^2 - wheelbase^2) [m], at most `MAX_SWEEP`.
+
+    >>> round(sweep(0.0), 3), round(sweep(1 / 5), 2), sweep(1.0)
+    (0.0, 0.79, 1.0)
+    """
+    if curvature <= 0.0:
+        return 0.0
+    radius = 1.0 / curvature
+    if radius <= WHEELBASE:
+        return MAX_SWEEP
+    return min(radius - math.sqrt(radius * radius - WHEELBASE * WHEELBASE), MAX_SWEEP)
+
+
+def bend_sweeps(shape: Sequence[Point], reach: float = 0.0) -> list[float]:
+    """The sweep [m] at each vertex of a polyline: from its turning within `BEND_WINDOW`,
+    and the largest of that within `reach` [m] along it (a car sweeps wide from before a bend
+    to after it)."""
+    n = len(shape)
+    arcs, turns = [0.0] * n, [0.0] * n
+    heading = None
+    for i in range(n - 1):
+        (x0, y0), (x1, y1) = shape[i], shape[i + 1]
+        arcs[i + 1] = arcs[i] + math.hypot(x1 - x0, y1 - y0)
+        if arcs[i + 1] - arcs[i] < SAME_POINT:
+            continue
+        h = math.atan2(y1 - y0, x1 - x0)
+        if heading is not None:
+            turn = h - heading
+            turns[i] = abs(math.atan2(math.sin(turn), math.cos(turn)))
+        heading = h
+    prefix = [0.0, *itertools.accumulate(turns)]
+    half = 0.5 * BEND_WINDOW
+    raw = []
+    for arc in arcs:
+        first = bisect.bisect_left(arcs, arc - half - 1e-9)
+        last = bisect.bisect_right(arcs, arc + half + 1e-9)
+        raw.append(sweep((prefix[last] - prefix[first]) / BEND_WINDOW))
+    if reach <= 0.0 or not any(raw):
+        return raw
+    spread = []
+    for arc in arcs:
+        first = bisect.bisect_left(arcs, arc - reach - 1e-9)
+        last = bisect.bisect_right(arcs, arc + reach + 1e-9)
+        spread.append(max(raw[first:last]))
+    return spread

@@ -3,7 +3,11 @@ beyond it.
 
 The drivable area is every lane a passenger car may use (its centre line widened by half its
 width on each side, internal lanes inside junctions included) and every junction's outline,
-less the walking areas inside junctions. Sidewalks, bike-only lanes and walking areas are not
+less the walking areas inside junctions. In a bend of radius R a car sweeps wider than its
+own width (its rear axle runs sqrt(R^2 - wheelbase^2) from the centre of the bend, inside
+the front), which SUMO's lane widths leave out: a lane gets that much more room on each side
+where it bends (`curvature.bend_sweeps`), and so do the ends of the lanes a link across a
+junction joins. Sidewalks, bike-only lanes and walking areas are not
 drivable. The pieces sit in a square grid built once per network, so a query looks only at
 the few pieces near the point.
 """
@@ -15,12 +19,16 @@ import math
 import weakref
 from collections.abc import Iterable, Sequence
 
+from citydrive.city.curvature import bend_sweeps
 from citydrive.city.geometry import PASSENGER, RoadGeometry
 
 CELL_SIZE = 10.0
 """Side of a grid cell [m]."""
 MAX_DISTANCE = 50.0
 """Farther than this from the drivable area is reported as this [m]."""
+BEND_REACH = 5.0
+"""A car sweeps wider from this far before a bend to this far after it (about its length),
+also on the lanes before and after a junction [m]."""
 
 Point = tuple[float, float]
 _Capsule = tuple[float, float, float, float, float, float]
@@ -86,15 +94,17 @@ class DrivableArea:
     """The drivable area of one network, in a grid of `cell_size` [m] squares.
 
     Args:
-        geometry: the network.
+        geometry: the network; None for an empty area to add lanes and junctions to.
         cell_size: side of a grid cell [m].
     """
 
-    def __init__(self, geometry: RoadGeometry, cell_size: float = CELL_SIZE):
+    def __init__(self, geometry: RoadGeometry | None, cell_size: float = CELL_SIZE):
         self.cell_size = cell_size
         self._cells: dict[tuple[int, int], _Cell] = {}
         self._last: _Capsule | None = None
-        net = geometry.net
+        if geometry is None:
+            return
+        net = self._net = geometry.net
         car_nodes = set()
         for edge in net.getEdges(withInternal=True):
             function = edge.getFunction()
@@ -106,6 +116,8 @@ class DrivableArea:
                     self.add_lane(shape, float(lane.getWidth()))
                     if function == "":
                         car_nodes.update((edge.getFromNode(), edge.getToNode()))
+                        for link in lane.getOutgoing():
+                            self._add_link(link)
         for node in car_nodes:
             outline = [(float(p[0]), float(p[1])) for p in node.getShape()]
             if len(outline) >= 3:
@@ -114,14 +126,43 @@ class DrivableArea:
     # --- building ----------------------------------------------------------------------
 
     def add_lane(self, shape: Sequence[Point], width: float) -> None:
-        """Add a lane: its centre line [m] widened by half its `width` [m] on each side."""
-        half = 0.5 * width
+        """Add a lane: its centre line [m] widened by half its `width` [m] on each side, and
+        by the room a car sweeps where it bends."""
         if len(shape) == 1:
             shape = [shape[0], shape[0]]
-        for a, b in itertools.pairwise(shape):
+        extra = bend_sweeps(shape, BEND_REACH)
+        for k, (a, b) in enumerate(itertools.pairwise(shape)):
+            half = 0.5 * width + max(extra[k], extra[k + 1])
             capsule = _capsule(a, b, half)
             for cell in self._cells_over(a, b, half):
                 cell.capsules.append(capsule)
+
+    def _add_link(self, link) -> None:
+        """Add the way of a sumolib link across its junction, from `BEND_REACH` before the
+        stop line to `BEND_REACH` after the junction, with the room a car sweeps in it."""
+        to_lane = link.getToLane()
+        if not to_lane.allows(PASSENGER) or not link.getViaLaneID():
+            return
+        path = _tail([(float(p[0]), float(p[1])) for p in link.getFromLane().getShape()])
+        lane = self._net_lane(link.getViaLaneID())
+        for _ in range(8):  # a link runs through a few internal lanes at most
+            if lane is None or not lane.getID().startswith(":"):
+                break
+            path += [(float(p[0]), float(p[1])) for p in lane.getShape()]
+            onward = lane.getOutgoing()
+            lane = self._net_lane(onward[0].getViaLaneID()) if onward else None
+        after = [(float(p[0]), float(p[1])) for p in to_lane.getShape()]
+        path += _tail(after[::-1])[::-1]
+        if any(sweep > 0.0 for sweep in bend_sweeps(path, BEND_REACH)):
+            self.add_lane(path, float(to_lane.getWidth()))
+
+    def _net_lane(self, lane_id: str | None):
+        if not lane_id:
+            return None
+        try:
+            return self._net.getLane(lane_id)
+        except KeyError:
+            return None
 
     def add_junction(self, outline: Sequence[Point]) -> None:
         """Add a junction's outline [m] (drivable inside)."""
@@ -215,6 +256,21 @@ class DrivableArea:
             if d > worst:
                 worst = d
         return worst
+
+
+def _tail(shape: list[Point], length: float = BEND_REACH) -> list[Point]:
+    """The last `length` [m] of a polyline."""
+    kept = [shape[-1]]
+    remaining = length
+    for (x1, y1), (x0, y0) in itertools.pairwise(shape[::-1]):
+        step = math.hypot(x1 - x0, y1 - y0)
+        if step >= remaining:
+            f = remaining / step if step > 0 else 0.0
+            kept.append((x1 + f * (x0 - x1), y1 + f * (y0 - y1)))
+            break
+        kept.append((x0, y0))
+        remaining -= step
+    return kept[::-1]
 
 
 def _to_outline(polygon: _Polygon, x: float, y: float) -> float:

@@ -14,7 +14,7 @@ import pytest
 
 from citydrive.city import RoadGeometry
 from citydrive.city._sumo_home import sumo_binary
-from citydrive.city.curvature import CurvatureAhead, polyline_curvature
+from citydrive.city.curvature import MAX_SWEEP, WHEELBASE, CurvatureAhead, polyline_curvature, sweep
 from citydrive.city.drivable_area import MAX_DISTANCE, DrivableArea, drivable_area
 from citydrive.city.footprint import footprint
 from citydrive.city.junction_links import JunctionLinks
@@ -187,3 +187,23 @@ def test_curvature_of_the_road_ahead(sidewalks):
     left = next(c for c in sidewalks.connections(car) if c.direction == "l")
     turning = curves.ahead(car, sidewalks.lane(car).length - 5.0, (left.via_lane, left.to_lane))
     assert turning > 0.05  # the left turn across the junction ahead
+
+
+def test_a_tight_bend_gets_the_room_a_car_sweeps_in_it():
+    """A quarter circle of radius 4 m: a car sweeps up to `MAX_SWEEP` wider than itself, so
+    the lane is that much wider on each side there; a straight lane is not."""
+    assert sweep(0.0) == 0.0
+    assert sweep(1 / 5) == pytest.approx(5 - math.sqrt(25 - WHEELBASE**2))
+    assert sweep(1 / 4) == MAX_SWEEP  # 1.05 m, capped
+    area = DrivableArea(None)
+    steps = [k / 40 * math.pi / 2 for k in range(41)]
+    area.add_lane([(4 * math.cos(a), 4 * math.sin(a)) for a in steps], 3.2)
+    area.add_lane([(100.0, 0.0), (200.0, 0.0)], 3.2)
+    middle = math.pi / 4
+    for inside, expected in ((1.6 + MAX_SWEEP - 0.05, 0.0), (1.6 + MAX_SWEEP + 0.3, 0.3)):
+        r = 4 - inside
+        assert area.distance_beyond(r * math.cos(middle), r * math.sin(middle)) == pytest.approx(
+            expected,
+            abs=0.01,  # the polyline's chords lie inside the circle
+        )
+    assert area.distance_beyond(150.0, -1.9) == pytest.approx(0.3)
