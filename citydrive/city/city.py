@@ -7,6 +7,7 @@ the same set-up without a learner, to measure what the learner adds.
 
 from __future__ import annotations
 
+import math
 import statistics
 import time
 from collections.abc import Sequence
@@ -28,6 +29,10 @@ from citydrive.city.snapshot import WorldSnapshot
 from citydrive.city.sumo_process import STEP_LENGTH, SumoProcess
 from citydrive.city.traffic import TrafficSpec, traffic_file, without_departures_from
 from citydrive.physics.types import Indicator, VehicleState
+
+INSERTION_CLEARANCE = 15.0
+"""A background car inserted with its front bumper this close to the learner's car's centre
+is taken out again [m]."""
 
 TRAFFIC_END = 3600.0
 """Last background departure [s] unless told otherwise."""
@@ -121,6 +126,7 @@ class City:
         self._ego: EgoBridge | None = None
         self._snapshots: SnapshotBuilder | None = None
         self._step_length = STEP_LENGTH
+        self._notes: list[str] = []
         self.traffic_file: Path | None = None
         """The background trip file of the running city (None without traffic)."""
         self.costs = TickCosts()
@@ -156,9 +162,7 @@ class City:
             raise CityError("the city is already running")
         trips = traffic_file(self.net_path, self.traffic, self.cache_dir)
         if trips is not None:
-            # SUMO inserts a departing car at the start of its edge whether or not the
-            # learner's car is there: none departs from a road of the lesson route
-            trips = without_departures_from(trips, set(self._route))
+            trips = without_departures_from(trips, {self._route[0]})
         self.traffic_file = trips
         routes = [trips] if trips is not None else []
         process = SumoProcess(self.net_path, self.seed, routes, STEP_LENGTH, self.extra_sumo_args)
@@ -212,6 +216,7 @@ class City:
             process.step(self.warmup + t)
         stepped = clock()
         try:
+            self._withdraw_insertions_onto(ego_state)
             reading = ego.read()
             route_ahead = ego.keep_route_ahead(reading) if reading is not None else ()
             snapshot = snapshots.build(self.time, ego_state, indicator, reading, route_ahead)
@@ -228,8 +233,25 @@ class City:
 
     @property
     def notes(self) -> tuple[str, ...]:
-        """What the city recovered from during the lesson (refused route extensions)."""
-        return tuple(self._ego.route_refusals) if self._ego is not None else ()
+        """What the city recovered from during the lesson: refused route extensions, and
+        background cars SUMO inserted onto the learner's car."""
+        refusals = tuple(self._ego.route_refusals) if self._ego is not None else ()
+        return refusals + tuple(self._notes)
+
+    def _withdraw_insertions_onto(self, ego_state: VehicleState) -> None:
+        """Take out at once a background car SUMO has just inserted where the learner's car
+        is: SUMO does not see a car on the junction before the edge it inserts onto."""
+        snapshots = self._snapshots
+        for vid in ls.simulation.getDepartedIDList():
+            if vid == self.ego_id or snapshots is None:
+                continue
+            x, y = ls.vehicle.getPosition(vid)
+            if math.hypot(x - ego_state.x, y - ego_state.y) < INSERTION_CLEARANCE:
+                ls.vehicle.remove(vid)
+                snapshots.withdrawn.add(vid)
+                self._notes.append(
+                    f"t={self.time:.1f} s: took out {vid}, inserted onto the learner's car"
+                )
 
     def add_set_piece(self, piece: SetPiece) -> str | None:
         """Add a set piece while the lesson runs (an instructor's drill); returns the SUMO id

@@ -95,13 +95,15 @@ class JunctionTracker:
                 self._inside is None
                 and last is not None
                 and last.edge_id != lane.edge_id
+                and lane.edge_id != self.geometry.opposite_edge(last.edge_id)
                 and last.junction_id is not None
                 and self.geometry.edge_start_junction(lane.edge_id) == last.junction_id
                 and self._last_remaining < OFF_ROAD_ENTRY_DISTANCE
                 and lane_pos < OFF_ROAD_ENTRY_DISTANCE
             ):
-                # crossed a junction with no internal lane in between (a very short one);
-                # a move onto the opposite road mid-edge is not a junction passage
+                # crossed a junction with no internal lane in between (a very short one); a
+                # move onto the opposite road is not a junction passage, mid-edge or where
+                # SUMO maps a car swinging out of a turn onto the other side for a moment
                 entry = self._enter(t, last.junction_id, None)
             if self._inside is not None:
                 exit_ = self._leave(lane)

@@ -20,7 +20,9 @@ from citydrive.city.snapshot import JunctionFoe, NearbyVehicle
 
 FOE_LOOKAHEAD = 50.0
 """Foes are read while the ego is this close to a stop line, or inside a junction [m]."""
-FOE_RADIUS = 80.0
+FOE_WALK = 100.0
+"""A vehicle is followed along its next links up to this far from the junction [m]."""
+FOE_RADIUS = 100.0
 """Vehicles this close to the junction's centre are candidates [m]."""
 MAJOR_STATES = "MGO"
 """Link states with priority (`LINK_STATES`): major road, green with priority, no signal."""
@@ -79,7 +81,9 @@ class JunctionFoeReader:
 
     def _foe_link(self, vehicle_id: str, junction_id: str) -> tuple[Connection, float] | None:
         """The link a vehicle takes across the junction, and its distance to the junction
-        [m] (negative inside it), or None if it is not about to cross it."""
+        [m] (negative inside it), or None if it is not about to cross it. A vehicle some
+        short roads away (round a roundabout, through a cluster of small junctions) is
+        followed along its next links up to `FOE_WALK`."""
         lane_id = ls.vehicle.getLaneID(vehicle_id)
         if not lane_id:
             return None
@@ -88,18 +92,25 @@ class JunctionFoeReader:
         position = ls.vehicle.getLanePosition(vehicle_id)
         if lane.is_internal:
             link = self.links.link_of(lane_id)
-            if link is None or link.junction_id != junction_id:
+            if link is None:
                 return None
-            return link, -(self._internal_before(link, lane_id) + position)
-        if lane.junction_id != junction_id:
-            return None
-        upcoming = ls.vehicle.getNextLinks(vehicle_id)
-        if not upcoming:
-            return None
-        to_lane, via = upcoming[0][0], upcoming[0][4] or None
-        for link in geometry.connections(lane_id):
-            if link.via_lane == via and link.to_lane == to_lane:
-                return link, lane.length - position
+            if link.junction_id == junction_id:
+                return link, -(self._internal_before(link, lane_id) + position)
+            # on its way out of another junction: from the road it goes into
+            lane_id = link.to_lane
+            distance = lane.length - position + geometry.lane(lane_id).length
+        else:
+            distance = lane.length - position
+        for to_lane, *_, via, _state, _direction, via_length in ls.vehicle.getNextLinks(vehicle_id):
+            if distance > FOE_WALK:
+                return None
+            if geometry.lane(lane_id).junction_id == junction_id:
+                for link in geometry.connections(lane_id):
+                    if link.via_lane == (via or None) and link.to_lane == to_lane:
+                        return link, distance
+                return None
+            distance += via_length + geometry.lane(to_lane).length
+            lane_id = to_lane
         return None
 
     def _internal_before(self, link: Connection, lane_id: str) -> float:

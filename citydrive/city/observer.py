@@ -64,6 +64,9 @@ class SnapshotBuilder:
         self.links = JunctionLinks(geometry)
         self.foes = JunctionFoeReader(geometry, self.links)
         self.curves = CurvatureAhead(geometry)
+        self.withdrawn: set[str] = set()
+        """Vehicles the city took out again as SUMO inserted them onto the ego: neither
+        nearby nor in contact."""
         self._final_edge = ego.lesson_route[-1] if ego.lesson_route else None
         self._link_tls: dict[tuple[str, str], str | None] = {}
         self._sizes: dict[str, tuple[float, float]] = {}
@@ -291,8 +294,9 @@ class SnapshotBuilder:
         sizes = self._sizes
         vehicles = []
         cos, sin, radians = math.cos, math.sin, math.radians
+        withdrawn = self.withdrawn
         for vid, values in self.ego.context().items():
-            if vid == ego_id:
+            if vid == ego_id or vid in withdrawn:
                 continue
             size = sizes.get(vid)
             if size is None:
@@ -366,6 +370,7 @@ class SnapshotBuilder:
                 hits.add(collision.victim)
             elif collision.victim == ego_id:
                 hits.add(collision.collider)
+        hits -= self.withdrawn
         length, width = self.car.length, self.car.width
         ego_reach = 0.5 * math.hypot(length, width)
         mine = None

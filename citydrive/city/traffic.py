@@ -113,8 +113,8 @@ def traffic_file(
 
 
 def without_departures_from(trip_file: Path, edges: frozenset[str] | set[str]) -> Path:
-    """The trip file less the trips that depart from `edges` (the lesson route's, so nothing
-    is inserted onto the learner's car), cached beside it."""
+    """The trip file less the trips that depart from `edges` (the learner's start edge, so
+    nothing is inserted onto the car standing there), cached beside it."""
     key = hashlib.sha256("\0".join(sorted(edges)).encode()).hexdigest()[:12]
     target = trip_file.with_name(f"{trip_file.name.removesuffix('.rou.xml')}-clear-{key}.rou.xml")
     if target.is_file():

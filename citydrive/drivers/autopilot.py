@@ -255,14 +255,21 @@ class Autopilot:
         return indicator
 
     def _indicator(self, state: VehicleState, along: float) -> str:
+        """The side of the next turn or lane change within reach, whichever comes first
+        (a lane change keeps its signal until the car is across)."""
         reach = max(INDICATE_BEFORE, 3.0 * abs(state.speed))
+        upcoming: list[tuple[float, str]] = []
         for turn in self.path.turns:
             if -5.0 <= turn.at - along <= reach and turn.direction in ("l", "L", "r", "R"):
-                return "left" if turn.direction in ("l", "L") else "right"
+                upcoming.append(
+                    (turn.at - along, "left" if turn.direction in ("l", "L") else "right")
+                )
+                break
         for change in self.path.lane_changes:
             if -25.0 <= change.start - along <= reach:
-                return change.side
-        return "off"
+                upcoming.append((change.start - along, change.side))
+                break
+        return min(upcoming)[1] if upcoming else "off"
 
     def _lane_is_free(self, snapshot: Any, side: str) -> bool:
         """No vehicle beside the car in the lane on `side` it wants to move into."""

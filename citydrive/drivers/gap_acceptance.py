@@ -20,8 +20,9 @@ import numpy as np
 
 CAR_ACCELERATION = 1.5
 """Acceleration the car is assumed to cross with [m/s^2]."""
-OTHER_ACCELERATION = 2.0
-"""Acceleration another vehicle may speed up with towards the conflict [m/s^2]."""
+OTHER_ACCELERATION = 2.6
+"""Acceleration another vehicle may speed up with towards the conflict [m/s^2] (SUMO's
+default for a passenger car)."""
 OTHER_TOP_SPEED = 14.0
 """Speed another vehicle may reach on the way [m/s] (a 50 km/h road)."""
 SAFETY_MARGIN = 2.0
@@ -34,7 +35,7 @@ SAME_WAY = math.radians(30.0)
 """A vehicle heading within this of the car goes its way: no crossing conflict [rad]."""
 STANDING_SPEED = 0.5
 """Slower than this a vehicle counts as standing [m/s]."""
-STANDING_REACH = 15.0
+STANDING_REACH = 30.0
 """A standing vehicle counts only this close to the conflict point [m]."""
 
 
@@ -84,6 +85,7 @@ def crossing_is_clear(
     heading: float,
     others: Iterable[Any],
     lead_time: float = 0.0,
+    standing_reach: float = STANDING_REACH,
 ) -> bool:
     """True when no vehicle of `others` would reach the car's path before the car, starting
     `lead_time` [s] from now, has crossed it with `SAFETY_MARGIN` to spare.
@@ -96,6 +98,7 @@ def crossing_is_clear(
         heading: the car's heading [rad].
         others: nearby vehicles (`NearbyVehicle`: x, y, heading, speed, length).
         lead_time: time before the car moves on over its line [s].
+        standing_reach: standing vehicles count this close to the conflict point [m].
     """
     first = int(np.searchsorted(path.distance, front_along))
     last = int(np.searchsorted(path.distance, front_along + SEARCH_AHEAD)) + 1
@@ -108,7 +111,7 @@ def crossing_is_clear(
         if hit is None:
             continue
         ego_to_conflict, other_to_conflict = hit[0] - front_along, hit[1] - 0.5 * other.length
-        if other.speed < STANDING_SPEED and other_to_conflict > STANDING_REACH:
+        if other.speed < STANDING_SPEED and other_to_conflict > standing_reach:
             continue
         clear_after = lead_time + time_to_cover(
             ego_to_conflict + car_length + CLEARING_MARGIN,

@@ -10,7 +10,17 @@ import math
 from typing import Any
 
 from citydrive.cars.spec import CarSpec
-from citydrive.drivers.gap_acceptance import crossing_is_clear
+from citydrive.drivers.gap_acceptance import (
+    CAR_ACCELERATION,
+    CLEARING_MARGIN,
+    OTHER_ACCELERATION,
+    OTHER_TOP_SPEED,
+    SAFETY_MARGIN,
+    STANDING_REACH,
+    STANDING_SPEED,
+    crossing_is_clear,
+    time_to_cover,
+)
 from citydrive.drivers.route_path import RoutePath, RouteProgress
 
 COMFORT_DECELERATION = 2.0
@@ -39,6 +49,9 @@ YIELD_DECIDE_AT = 4.0
 """This close to a give-way line, seen clear, the car goes [m]."""
 YIELD_CREEP_SPEED = 1.5
 """The slowest a car creeps up to a give-way line [m/s]."""
+STANDING_PATIENCE = 20.0
+"""After waiting this long at a line the car no longer waits for standing vehicles (which
+may be waiting for it) [s]."""
 JUNCTION_HORIZON = 60.0
 """Stop lines at least this far along the path are planned for [m]."""
 STOP_LINE_PASSED = 1.0
@@ -120,8 +133,8 @@ class JunctionDriving:
         if state == "y":
             if index in self.amber_go:
                 return math.inf
-            room = to_line - STOP_LINE_MARGIN
-            if index in self.amber_stop or room > v * v / (2 * AMBER_STOP_DECELERATION):
+            # a car standing or creeping at the line stops too: only one that cannot stop goes
+            if index in self.amber_stop or to_line > v * v / (2 * AMBER_STOP_DECELERATION):
                 self.amber_stop.add(index)  # decided to stop: it stops
                 return stop_speed(distance)
             self.amber_go.add(index)  # too close to stop smoothly: go, keep going
@@ -131,7 +144,11 @@ class JunctionDriving:
         if state in STOP_SIGN_STATES:
             if v < 0.1 and distance < 3.0:
                 since = self.waited_since.setdefault(index, t)
-                if t - since >= STOP_SIGN_WAIT and self.clear_to_go(snapshot):
+                patient = t - since < STANDING_PATIENCE
+                reach = STANDING_REACH if patient else 0.0
+                if t - since >= STOP_SIGN_WAIT and self.clear_to_go(
+                    snapshot, index, to_line, standing_reach=reach
+                ):
                     self.cleared.add(index)
                     return math.inf
             return stop_speed(distance)
@@ -140,7 +157,11 @@ class JunctionDriving:
                 return math.inf
             room = to_line - STOP_LINE_MARGIN
             if room < YIELD_LOOK_FROM:
-                if not self.clear_to_go(snapshot):
+                if v < 0.1:
+                    self.waited_since.setdefault(index, t)
+                patient = t - self.waited_since.get(index, t) < STANDING_PATIENCE
+                reach = STANDING_REACH if patient else 0.0
+                if not self.clear_to_go(snapshot, index, to_line, standing_reach=reach):
                     return stop_speed(distance)
                 if room < YIELD_DECIDE_AT or room < v * v / (2 * FIRM_DECELERATION):
                     self.cleared.add(index)  # clear at the line (or too late to stop): go
@@ -149,7 +170,7 @@ class JunctionDriving:
             return max(
                 min(
                     math.sqrt(YIELD_SPEED**2 + 2 * COMFORT_DECELERATION * max(distance, 0.0)),
-                    math.sqrt(2 * YIELD_COMMIT_DECELERATION * max(room, 0.0)),
+                    math.sqrt(2 * YIELD_COMMIT_DECELERATION * max(distance, 0.0)),
                 ),
                 YIELD_CREEP_SPEED,
             )
@@ -162,19 +183,62 @@ class JunctionDriving:
         upcoming = next((i for i, turn in enumerate(self.path.turns) if turn.at >= front), None)
         return upcoming is not None and upcoming in self.amber_go
 
-    def clear_to_go(self, snapshot: Any, lead_time: float = 0.0) -> bool:
-        """No vehicle would reach the car's path through the junction before the car, moving
-        on over its line `lead_time` [s] from now, has crossed it (`gap_acceptance`)."""
+    def clear_to_go(
+        self,
+        snapshot: Any,
+        index: int,
+        to_line: float,
+        standing_reach: float = STANDING_REACH,
+    ) -> bool:
+        """No vehicle would reach the car's way through the junction of turn `index`, its
+        line `to_line` [m] ahead, before the car has crossed it: neither one whose heading
+        crosses the car's path (`gap_acceptance`) nor a junction foe with priority (from
+        the net's junction logic, which also knows curved ways such as a roundabout's);
+        standing vehicles count within `standing_reach` [m]."""
         ego = snapshot.ego
-        return crossing_is_clear(
+        speed = max(ego.speed, 0.0)
+        if not crossing_is_clear(
             self.path,
             self.progress.front_along,
-            max(ego.speed, 0.0),
+            speed,
             self.car.length,
             ego.heading,
             snapshot.nearby,
-            lead_time,
+            0.0,
+            standing_reach,
+        ):
+            return False
+        return self._foes_clear(snapshot, index, to_line, speed, standing_reach)
+
+    def _foes_clear(
+        self, snapshot: Any, index: int, to_line: float, speed: float, standing_reach: float
+    ) -> bool:
+        """No junction foe with priority reaches its line before the car has crossed the
+        whole junction, with `SAFETY_MARGIN` to spare."""
+        turn = self.path.turns[index]
+        stop = snapshot.next_stop
+        foes = getattr(snapshot, "junction_foes", ())
+        if not foes or stop is None or stop.junction_id != turn.junction_id:
+            return True
+        speeds = {other.id: other.speed for other in snapshot.nearby}
+        clear_after = time_to_cover(
+            max(to_line, 0.0) + turn.crossing + self.car.length + CLEARING_MARGIN,
+            speed,
+            CAR_ACCELERATION,
+            OTHER_TOP_SPEED,
         )
+        for foe in foes:
+            if not foe.ego_yields:
+                continue
+            foe_speed = speeds.get(foe.vehicle_id, 0.0)
+            if foe_speed < STANDING_SPEED and foe.foe_distance > standing_reach:
+                continue
+            arrives = time_to_cover(
+                max(foe.foe_distance, 0.0), foe_speed, OTHER_ACCELERATION, OTHER_TOP_SPEED
+            )
+            if arrives < clear_after + SAFETY_MARGIN:
+                return False
+        return True
 
 
 def link_state(turn: Any, snapshot: Any) -> str | None:

@@ -50,6 +50,8 @@ class Turn:
     junction_id: str
     link: Connection | None = None
     """The link taken (its signal and its fixed state)."""
+    crossing: float = 0.0
+    """Length of the path through the junction, stop line to the next road [m]."""
 
 
 @dataclass(frozen=True)
@@ -88,7 +90,7 @@ class RoutePath:
         shifts: list[np.ndarray] = []
         limits: list[np.ndarray] = []
         places: list[str] = []
-        turn_marks: list[tuple[int, Connection]] = []
+        turn_marks: list[tuple[int, int, Connection]] = []
         change_marks: list[tuple[int, str]] = []
         count = 0
         for index, step in enumerate(plan):
@@ -112,8 +114,8 @@ class RoutePath:
             count += len(shape)
             if step.link is None:
                 continue
-            turn_marks.append((count - 1, step.link))
             crossing = _crossing(geometry, step.link, shape[-1])
+            turn_marks.append((count - 1, count + len(crossing), step.link))
             if len(crossing):
                 # the higher of the two roads' limits: never SUMO's internal junction speed
                 after = geometry.speed_limit(step.link.to_lane)
@@ -134,9 +136,17 @@ class RoutePath:
         self.speed_limit = np.concatenate(limits)[keep]
         self.places: tuple[str, ...] = tuple(np.array(places, dtype=object)[keep])
         """Per point: the route edge, or the junction id on a crossing."""
+        last = len(self.distance) - 1
         self.turns = [
-            Turn(float(self.distance[kept_index[i]]), link.direction, link.junction_id, link)
-            for i, link in turn_marks
+            Turn(
+                float(self.distance[kept_index[i]]),
+                link.direction,
+                link.junction_id,
+                link,
+                float(self.distance[kept_index[min(j, len(kept_index) - 1)]])
+                - float(self.distance[min(kept_index[i], last)]),
+            )
+            for i, j, link in turn_marks
         ]
         self.lane_changes = [
             LaneChange(float(self.distance[kept_index[i]]), side) for i, side in change_marks
