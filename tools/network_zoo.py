@@ -4,15 +4,16 @@
 Usage (from the repository root)::
 
     python tools/network_zoo.py [--networks a,b] [--seeds 1,2,3] [--route-km 3]
-        [--duration S] [--workers N] [--out DIR] [--json FILE]
+        [--duration S] [--net-seed N] [--workers N] [--out DIR] [--json FILE]
 
 Builds the zoo (`citydrive.city.zoo`) into ``OUT/networks``, then runs one headless lesson
 per network and seed: a route of ``--route-km`` (or the longest of 3/4, 1/2, 1/3, 1/6 of
 it that the network has), a Civic, 200 vehicles/h of traffic, driven to the end of the
-route (or for at most ``--duration`` seconds). Each
-lesson runs in its own process (libsumo holds one simulation per process) and keeps its
-files in ``OUT/lessons/<network>-s<seed>/``. Prints a Markdown table of the lessons, one of
-totals per network and a grand total; ``--json`` writes every lesson's row.
+route (or for at most ``--duration`` seconds). ``--net-seed`` builds other networks from
+the same recipes. Each lesson runs in its own process (libsumo holds one simulation per
+process) and keeps its files in ``OUT/lessons/<network>-n<net seed>-s<seed>/``. Prints a
+Markdown table of the lessons, one of totals per network and a grand total; ``--json``
+writes every lesson's row.
 """
 
 from __future__ import annotations
@@ -155,6 +156,7 @@ def totals(rows: list[dict]) -> dict:
         "faults": faults,
         "faults_per_km": faults / km if km > 0 else float("nan"),
         "errors": sum(bool(row.get("error")) for row in rows),
+        "completed": sum(ending(row) == "completed" for row in rows),
         "rtf": simulated / wall if wall > 0 else float("nan"),
     }
 
@@ -170,18 +172,18 @@ def print_tables(rows: list[dict], order: list[str]) -> None:
             f"| {ending(row)} | {fault_text(row['faults'])} |"
         )
     print()
-    print("| network | lessons | km | faults | faults/km | errors | real-time factor |")
-    print("|---|---|---|---|---|---|---|")
+    print("| network | lessons | completed | km | faults | faults/km | errors | real-time factor |")
+    print("|---|---|---|---|---|---|---|---|")
     for name in order:
         t = totals([row for row in rows if row["network"] == name])
         print(
-            f"| {name} | {t['lessons']} | {t['km']:.2f} | {t['faults']} "
-            f"| {t['faults_per_km']:.2f} | {t['errors']} | {t['rtf']:.0f} |"
+            f"| {name} | {t['lessons']} | {t['completed']} | {t['km']:.2f} | {t['faults']} "
+            f"| {t['faults_per_km']:.3f} | {t['errors']} | {t['rtf']:.0f} |"
         )
     t = totals(rows)
     print(
-        f"| **all** | {t['lessons']} | {t['km']:.2f} | {t['faults']} "
-        f"| {t['faults_per_km']:.2f} | {t['errors']} | {t['rtf']:.0f} |"
+        f"| **all** | {t['lessons']} | {t['completed']} | {t['km']:.2f} | {t['faults']} "
+        f"| {t['faults_per_km']:.3f} | {t['errors']} | {t['rtf']:.0f} |"
     )
 
 
@@ -248,6 +250,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--duration", type=float, help="longest lesson [s] (default: to the end of the route)"
     )
+    parser.add_argument(
+        "--net-seed", type=int, default=1, help="seed the zoo's networks are built with"
+    )
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="networks and lessons")
     parser.add_argument("--json", type=Path, help="write every lesson's row here")
@@ -257,7 +262,7 @@ def main(argv: list[str] | None = None) -> int:
 
     started = time.perf_counter()
     try:
-        paths = build_zoo(args.out / "networks", names)
+        paths = build_zoo(args.out / "networks", names, seed=args.net_seed)
     except CityError as error:
         print(f"network_zoo: {error}", file=sys.stderr)
         return 2
@@ -268,7 +273,8 @@ def main(argv: list[str] | None = None) -> int:
     tasks = [
         {
             "network": name, "net": str(path), "seed": seed, "route_km": args.route_km,
-            "duration": args.duration, "out_dir": str(args.out / "lessons" / f"{name}-s{seed}"),
+            "duration": args.duration,
+            "out_dir": str(args.out / "lessons" / f"{name}-n{args.net_seed}-s{seed}"),
         }
         for name, path in paths.items()
         for seed in seeds

@@ -77,7 +77,12 @@ class LessonOutcome:
 def resolve_route(spec: LessonSpec, geometry: RoadGeometry) -> list[str]:
     """The lesson's route edges: as given, between from/to, or drawn from the seed."""
     if spec.route_edges is not None:
-        geometry.check_route(list(spec.route_edges))
+        try:
+            geometry.check_route(list(spec.route_edges))
+        except CityError as error:
+            raise LessonFileError(
+                spec.source or spec.network, "route.edges", f"a route a car may drive ({error})"
+            ) from None
         return list(spec.route_edges)
     if spec.route_length is not None:
         return geometry.route_of_length(spec.route_length, np.random.default_rng(spec.seed))

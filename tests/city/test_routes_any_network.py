@@ -198,3 +198,23 @@ def test_no_background_trip_departs_from_a_route_road(tmp_path):
     kept = without_departures_from(trips, {"A", "B"}).read_text()
     assert 'id="bg1"' in kept and 'id="bg0"' not in kept and 'id="bg2"' not in kept
     assert kept.startswith("<routes>") and kept.rstrip().endswith("</routes>")
+
+
+def test_a_lesson_file_asking_for_a_turnaround_is_refused_before_sumo_starts(grid, tmp_path):
+    from citydrive.lesson.loop import run_lesson
+    from citydrive.lesson.spec import LessonFileError, load_lesson
+
+    here, there = next(
+        (edge, target)
+        for edge in grid.passenger_edges
+        for target, direction in grid.next_edges(edge)
+        if direction in TURNAROUNDS
+    )
+    lesson = tmp_path / "u-turn.yaml"
+    lesson.write_text(
+        f"name: U-turn\nnetwork: {grid.net_path}\nroute: {{edges: [{here}, {there}]}}\n"
+        "car: civic\n"
+    )
+    with pytest.raises(LessonFileError, match=rf"u-turn.yaml: key 'route.edges'.*'{here}'"):
+        run_lesson(load_lesson(lesson), tmp_path / "out")
+    assert not (tmp_path / "out" / "lesson.jsonl").exists()

@@ -120,15 +120,18 @@ def test_pictures_of_the_moments_are_embedded(lesson_copy):
     """Pictures named as the viewer names them, at the tick each fault was decided."""
     pictures = lesson_copy / "pictures"
     pictures.mkdir()
+    window, signal = _violations_file(lesson_copy)["violations"]
     speeding, indicator = _png("#ff8800"), _png("#00aa44")
-    (pictures / "082.4_speeding.png").write_bytes(speeding)  # decided after its end, 82.1 s
-    (pictures / "087.0_indicator.png").write_bytes(indicator)
+    decided = f"{window['t_end'] + 0.3:05.1f}_speeding.png"  # decided just after its end
+    signalled = f"{signal['t_start']:05.1f}_indicator.png"
+    (pictures / decided).write_bytes(speeding)
+    (pictures / signalled).write_bytes(indicator)
     (pictures / "012.0_stall.png").write_bytes(_png("#0088ff"))  # matches no violation
     (pictures / "030.0_speeding.png").write_bytes(_png("#8800ff"))  # before the window
     report = build_report(lesson_copy)
     assert [v["picture"] for v in report.violations] == [
-        "pictures/082.4_speeding.png",
-        "pictures/087.0_indicator.png",
+        f"pictures/{decided}",
+        f"pictures/{signalled}",
     ]
     html = report.html_path.read_text()
     for number, picture in ((1, speeding), (2, indicator)):

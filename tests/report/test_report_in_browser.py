@@ -3,6 +3,7 @@ is not blank."""
 
 from __future__ import annotations
 
+import json
 import re
 import shutil
 import subprocess
@@ -70,9 +71,11 @@ def _figure_png(tmp_path: Path) -> Path:
 def test_every_image_of_the_report_loads(lesson_copy, tmp_path):
     pictures = lesson_copy / "pictures"
     pictures.mkdir()
-    shutil.copy(_figure_png(tmp_path), pictures / "87.0_indicator.png")
+    signal = json.loads((lesson_copy / "violations.json").read_text())["violations"][1]
+    name = f"{signal['t_start']:.1f}_indicator.png"
+    shutil.copy(_figure_png(tmp_path), pictures / name)
     report = build_report(lesson_copy)
-    assert report.violations[1]["picture"] == "pictures/87.0_indicator.png"
+    assert report.violations[1]["picture"] == f"pictures/{name}"
     # The page allows no script: the check runs in a copy whose policy allows this one.
     html = report.html_path.read_text()
     checked = html.replace("default-src 'none'", "default-src 'none'; script-src 'unsafe-inline'")
