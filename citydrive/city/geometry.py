@@ -21,6 +21,7 @@ import numpy as np
 import sumolib
 
 from citydrive.city import routes
+from citydrive.city.drive_graph import DriveGraph
 from citydrive.city.errors import CityError
 from citydrive.city.pose import Pose
 from citydrive.physics.types import Indicator
@@ -404,9 +405,9 @@ class RoadGeometry:
         return frozenset(self.passenger_edges)
 
     @cached_property
-    def drive_graph(self) -> routes.DriveGraph:
+    def drive_graph(self) -> DriveGraph:
         """Which edge may follow which for a car, turnarounds and hairpins left out."""
-        return routes.DriveGraph(self)
+        return DriveGraph(self)
 
     def route_length(self, edges: Iterable[str]) -> float:
         """Sum of the edge lengths of a route, junction interiors not counted [m]."""

@@ -12,14 +12,8 @@ import pytest
 
 from citydrive.cars import load_car
 from citydrive.city import CityError, RoadGeometry
-from citydrive.city.routes import (
-    MIN_END_EDGE,
-    MIN_START_EDGE,
-    TURNAROUNDS,
-    plan_lanes,
-    start_pose,
-    turn_angle,
-)
+from citydrive.city.drive_graph import TURNAROUNDS, turn_angle
+from citydrive.city.routes import MIN_END_EDGE, MIN_START_EDGE, plan_lanes, start_pose
 from citydrive.city.sumo_process import sumo_binary
 from citydrive.city.traffic import without_departures_from
 from citydrive.drivers.route_path import RoutePath, path_turn_radius
@@ -212,8 +206,7 @@ def test_a_lesson_file_asking_for_a_turnaround_is_refused_before_sumo_starts(gri
     )
     lesson = tmp_path / "u-turn.yaml"
     lesson.write_text(
-        f"name: U-turn\nnetwork: {grid.net_path}\nroute: {{edges: [{here}, {there}]}}\n"
-        "car: civic\n"
+        f"name: U-turn\nnetwork: {grid.net_path}\nroute: {{edges: [{here}, {there}]}}\ncar: civic\n"
     )
     with pytest.raises(LessonFileError, match=rf"u-turn.yaml: key 'route.edges'.*'{here}'"):
         run_lesson(load_lesson(lesson), tmp_path / "out")
