@@ -124,6 +124,9 @@ class LaneKeepingRule(WindowRule):
     """After the car's lane changes the rule rests this long [s]."""
     OFF_ROAD_GRACE = 3.0
     """After coming back onto the road the rule rests this long [s]."""
+    OFF_ROAD_REST = 0.5
+    """The car's footprint this far beyond the edge of the road is off the road, the
+    off-road rule's fault, even while the snapshot still names a lane; the rule rests [m]."""
     ENTER_AFTER = 1.0
     EXIT_AFTER = 1.0
 
@@ -141,7 +144,8 @@ class LaneKeepingRule(WindowRule):
             # Crossing into another lane is judged by the indicator, wrong-way and off-road
             # rules; this rule restarts its count on the new lane.
             self._grace_until = max(self._grace_until, snapshot.t + self.NEW_LANE_GRACE)
-        if lane is None:
+        beyond = getattr(snapshot, "off_road_distance", None) or 0.0
+        if lane is None or beyond > self.OFF_ROAD_REST:
             self._grace_until = max(self._grace_until, snapshot.t + self.OFF_ROAD_GRACE)
         if lane is not None and not snapshot.in_junction:
             self._last_lane = lane

@@ -16,7 +16,7 @@ from citydrive.rules.base import LessonFacts
 from citydrive.rules.collision import CollisionRule
 from citydrive.rules.control import HesitationRule
 from citydrive.rules.junctions import YieldRule
-from citydrive.rules.lane_rules import OffRoadRule
+from citydrive.rules.lane_rules import LaneKeepingRule, OffRoadRule
 from citydrive.rules.signalling import IndicatorRule
 from citydrive.rules.signals import RedLightRule
 from citydrive.rules.speeding import SpeedingRule
@@ -80,6 +80,25 @@ def test_no_lane_from_sumo_is_not_off_road_on_the_drivable_area():
     assert drive(OffRoadRule(FACTS), across) == []
     unmeasured = [snap(t, 4.0, lane_id=None, edge_id=None) for t in ticks(30)]
     assert drive(OffRoadRule(FACTS), unmeasured) == []
+
+
+def test_lane_keeping_rests_while_the_car_is_off_the_road():
+    # Leaving the road to the right: 1.2 s more than 0.6 m off the lane centre, the snapshot
+    # still naming the lane; past 0.5 m beyond the road's edge it is the off-road fault alone.
+    def leaving_the_road(beyond_after_half_a_second: float) -> list:
+        drift = [snap(t, 10.0, lateral_offset=-1.0, off_road_distance=0.0) for t in ticks(5)]
+        drift += [
+            snap(t, 10.0, lateral_offset=-2.0, off_road_distance=beyond_after_half_a_second)
+            for t in ticks(7, start=0.6)
+        ]
+        gone = [
+            snap(t, 10.0, lane_id=None, edge_id=None, lateral_offset=None, off_road_distance=2.0)
+            for t in ticks(20, start=1.3)
+        ]
+        return drive(LaneKeepingRule(FACTS), drift + gone)
+
+    assert [v.rule for v in leaving_the_road(0.5)] == ["lane_keeping"]
+    assert leaving_the_road(0.51) == []
 
 
 # --- speeding inside a junction ---------------------------------------------------------
