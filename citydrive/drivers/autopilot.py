@@ -60,6 +60,15 @@ HESITATE_SHARE = 0.3
 """The hesitate knob drives at this share of the limit [-]."""
 JUNCTION_STOP_TIME = 5.0
 """How long the `stop_in_junction` knob stands inside the junction [s]."""
+OFFSET_KNOBS = ("wrong_way", "off_road", "drift")
+"""Knobs that move the followed line sideways; each is given up, for the rest of the car's
+visit to its place, where the car needs the room to come back to its lane before the end
+of the place (the next junction, where the lane it follows ends) ..."""
+OFFSET_BACK_MARGIN = 10.0
+"""... with this much to spare beyond the look-ahead and the time moving back takes [m] ..."""
+ONCOMING_MEETING_TIME = 4.0
+"""... and `wrong_way` is given up when a vehicle coming the other way would meet the car
+within this long (before the car has moved over, it waits for it instead) [s]."""
 
 
 @dataclass
@@ -67,6 +76,8 @@ class _Memory:
     junction_stop_since: float | None = None
     stalled: bool = False
     """The stall knob has stalled the engine once (it acts once)."""
+    offset_given_up: str | None = None
+    """The place where a sideways knob was given up (see `OFFSET_KNOBS`)."""
 
 
 class Autopilot:
@@ -96,6 +107,8 @@ class Autopilot:
         self._offset = 0.0
         """How far left of the path the car is steered (knobs only) [m]."""
         self._last_t = 0.0
+        self._place_ends: np.ndarray | None = None
+        """Path distance where each path point's place ends [m], made on first use."""
         self.path = path
         self.automatic = automatic
         self.memory = _Memory()
@@ -116,6 +129,7 @@ class Autopilot:
         rear_y = state.y - self.car.cg_to_rear_axle * math.sin(state.heading)
         edge = progress.place  # where on the route, even off its lane
         self._active = {m.name for m in self.misbehaviours if m.active(t, edge)}
+        self._give_up_offset(state, snapshot, edge)
         self.passing.update(snapshot, along, *self._passing_room(snapshot, edge, along))
         self._move_offset(snapshot, t - self._last_t)
         self._last_t = t
@@ -137,9 +151,18 @@ class Autopilot:
             and not self._passing_leader(snapshot)
             and _emergency(state, _path_leader(snapshot))
         )
-        pedals = self.pedal_work.pedals(t, state, target, emergency)
-        if "harsh_brake" in self._active:
-            return Controls(steer=steer, brake=1.0, clutch=1.0, indicator=indicator)
+        harsh = "harsh_brake" in self._active
+        # braking harshly, the pedal work stops as in an emergency: it puts the clutch in and
+        # first gear once slow, and moves off in first gear afterwards (not stalling in third)
+        pedals = self.pedal_work.pedals(t, state, 0.0 if harsh else target, emergency or harsh)
+        if harsh:
+            return Controls(
+                steer=steer,
+                brake=1.0,
+                clutch=1.0,
+                gear_request=pedals.gear_request,
+                indicator=indicator,
+            )
         if "stall" in self._active and not memory.stalled and state.speed < 0.1 and state.gear >= 1:
             memory.stalled = not state.engine_running
             return Controls(steer=steer, brake=1.0, clutch=0.0, indicator=indicator)
@@ -151,6 +174,44 @@ class Autopilot:
             gear_request=pedals.gear_request,
             indicator=indicator,
         )
+
+    def _give_up_offset(self, state: VehicleState, snapshot: Any, place: str) -> None:
+        """Drop the sideways knobs for the rest of the visit to `place` once the car needs
+        the room to come back before the place ends, and `wrong_way` also when a vehicle on
+        the other side of the road comes close (see `OFFSET_KNOBS`)."""
+        memory = self.memory
+        if memory.offset_given_up is not None and memory.offset_given_up != place:
+            memory.offset_given_up = None
+        if memory.offset_given_up == place:
+            self._active -= set(OFFSET_KNOBS)
+            return
+        if not self._active & set(OFFSET_KNOBS):
+            return
+        speed = max(state.speed, 0.0)
+        lookahead = min(max(2.5 + 0.5 * speed, 4.0), 15.0)
+        back = abs(self._offset) / OFFSET_RATE * speed + lookahead + OFFSET_BACK_MARGIN
+        meeting = "wrong_way" in self._active and _oncoming_meeting(snapshot) < (
+            ONCOMING_MEETING_TIME
+        )
+        if meeting and abs(self._offset) < 0.3:
+            self._active.discard("wrong_way")  # not over yet: wait until the other side is clear
+            meeting = False
+        if self._to_place_end() < back or meeting:
+            memory.offset_given_up = place
+            self._active -= set(OFFSET_KNOBS)
+
+    def _to_place_end(self) -> float:
+        """From the front bumper to the end of the place (edge or junction) the car is at,
+        along the path [m]."""
+        if self._place_ends is None:
+            places, ends = self.path.places, np.empty(len(self.path.places))
+            end = float(self.path.distance[-1])
+            for i in range(len(places) - 1, -1, -1):
+                if i + 1 < len(places) and places[i + 1] != places[i]:
+                    end = float(self.path.distance[i + 1])
+                ends[i] = end
+            self._place_ends = ends
+        return float(self._place_ends[self.progress.index]) - self.progress.front_along
 
     def _move_offset(self, snapshot: Any, dt: float) -> None:
         """Move the followed line sideways for a pass and the wrong_way, off_road and drift
@@ -196,8 +257,10 @@ class Autopilot:
             if self.junctions.going_on_amber():
                 target = min(max(target, v), curves)  # no slowing for the line, for curves yes
             if "tailgate" in self._active:
+                # braking room counted from only the short gap ahead, not the pedals' lag:
+                # with that margin the car would keep about 0.9 s behind, not 0.4 s
                 following = _following_speed(
-                    v, _path_leader(snapshot), TAILGATE_TIME_GAP, TAILGATE_GAP
+                    v, _path_leader(snapshot), TAILGATE_TIME_GAP, TAILGATE_GAP, TAILGATE_TIME_GAP
                 )
             elif "ignore_leader" in self._active or self._passing_leader(snapshot):
                 following = math.inf
@@ -296,6 +359,27 @@ class Autopilot:
         return math.inf
 
 
+def _oncoming_meeting(snapshot: Any) -> float:
+    """How soon the nearest vehicle coming the other way in front of the car, less than a
+    lane width to either side of it, would meet it [s] (inf if none)."""
+    if snapshot is None:
+        return math.inf
+    ego = snapshot.ego
+    width = snapshot.lane_width or 3.2
+    cos_h, sin_h = math.cos(ego.heading), math.sin(ego.heading)
+    soonest = math.inf
+    for other in snapshot.nearby:
+        turn = math.atan2(
+            math.sin(other.heading - ego.heading), math.cos(other.heading - ego.heading)
+        )
+        dx, dy = other.x - ego.x, other.y - ego.y
+        ahead, left = dx * cos_h + dy * sin_h, -dx * sin_h + dy * cos_h
+        if abs(turn) > math.radians(150) and ahead > 0.0 and abs(left) < width:
+            closing = max(ego.speed, 0.0) + max(other.speed, 0.0)
+            soonest = min(soonest, ahead / max(closing, 0.1))
+    return soonest
+
+
 def _path_leader(snapshot: Any) -> Any:
     """The snapshot's leader if it drives along the car's way; None for a vehicle crossing
     it (SUMO names junction foes as leaders; gap acceptance deals with those)."""
@@ -310,16 +394,18 @@ def _path_leader(snapshot: Any) -> Any:
     return leader
 
 
-def _following_speed(v: float, leader: Any, time_gap: float, standstill_gap: float) -> float:
+def _following_speed(
+    v: float, leader: Any, time_gap: float, standstill_gap: float, preview: float = PREVIEW_TIME
+) -> float:
     """Speed that keeps `time_gap` [s] plus `standstill_gap` [m] to the leader, approached
-    smoothly [m/s]."""
+    smoothly, the braking room counted from where the car is `preview` [s] later [m/s]."""
     if leader is None:
         return math.inf
     spare = leader.gap - standstill_gap
     if spare <= 0.0:
         return 0.0
     # braking room counted from where the pedals' lag will have carried the car
-    room = max(spare - v * PREVIEW_TIME, 0.0)
+    room = max(spare - v * preview, 0.0)
     return max(
         0.0, min(spare / time_gap, math.sqrt(leader.speed**2 + 2 * COMFORT_DECELERATION * room))
     )
