@@ -179,7 +179,9 @@ class City:
                 process, self.geometry, self.ego_car, self._route, self.ego_id, self.context_range
             )
             self._ego.insert(initial_state)
-            self._director = SetPieceDirector(self.set_pieces, self.geometry, process.call)
+            self._director = SetPieceDirector(
+                self.set_pieces, self.geometry, process.call, self._route
+            )
             self._director.begin()
             self._last_snapshot = None
             self._snapshots = SnapshotBuilder(self.geometry, self._ego, self.ego_car)

@@ -20,6 +20,7 @@ from citydrive.city.set_pieces import (
     AmberOnApproach,
     PriorityCar,
     SetPiece,
+    SlowCar,
     StoppedCar,
     amber_follows_green,
 )
@@ -27,6 +28,8 @@ from citydrive.city.snapshot import HAZARD_BIT, STANDING_SPEED
 
 HELD_FOR = 1.0e6
 """How long a held phase lasts unless the set piece ends it [s]."""
+SLOW_CAR_LENGTH = 5.0
+"""Length of a slow car, SUMO's default vehicle type [m]."""
 
 
 class SetPieceDirector:
@@ -37,16 +40,22 @@ class SetPieceDirector:
         geometry: the network, to check the pieces against it.
         call: runs one libsumo function, turning its errors into `CityError`
             (`SumoProcess.call`).
+        route: the learner's route (a slow car drives on along it).
 
     Raises:
         CityError: a set piece names an edge, lane or junction the network lacks.
     """
 
     def __init__(
-        self, pieces: Sequence[SetPiece], geometry: RoadGeometry, call: Callable[..., Any]
+        self,
+        pieces: Sequence[SetPiece],
+        geometry: RoadGeometry,
+        call: Callable[..., Any],
+        route: Sequence[str] = (),
     ):
         self.geometry = geometry
         self._call = call
+        self._route = tuple(route)
         self._pieces: list[SetPiece] = []
         self._state: list[str] = []
         """Per piece: waiting, hurrying (an amber piece moving its signal on to the learner's
@@ -109,6 +118,13 @@ class SetPieceDirector:
                 ):
                     self._add_priority_car(index, piece)
                     self._state[index] = "done"
+            elif (
+                isinstance(piece, SlowCar)
+                and snapshot.edge_id == piece.edge
+                and snapshot.lane_pos is not None
+            ):
+                self._add_slow_car(index, piece, snapshot)
+                self._state[index] = "done"
 
     def _add_stopped_car(self, index: int, piece: StoppedCar) -> None:
         vid = self.vehicle_id(index)
@@ -147,6 +163,30 @@ class SetPieceDirector:
             )
 
         self._call(f"adding the car with priority of set piece {index}", add)
+
+    def _add_slow_car(self, index: int, piece: SlowCar, snapshot: Any) -> None:
+        """Put the slow car in ahead of the learner, unless that is beyond its edge."""
+        vid = self.vehicle_id(index)
+        lanes = self.geometry.edge_lanes(piece.edge)
+        lane = lanes.index(snapshot.lane_id) if snapshot.lane_id in lanes else 0
+        position = snapshot.lane_pos + piece.ahead + SLOW_CAR_LENGTH
+        if position > self.geometry.edge_length(piece.edge):
+            return
+        onward = self._route[self._route.index(piece.edge) :] if piece.edge in self._route else ()
+
+        def add() -> None:
+            ls.route.add(f"{vid}_route", list(onward or (piece.edge,)))
+            ls.vehicle.add(
+                vid,
+                f"{vid}_route",
+                depart="now",
+                departLane=str(lane),
+                departPos=f"{position:.2f}",
+                departSpeed=f"{piece.speed:.2f}",
+            )
+            ls.vehicle.setMaxSpeed(vid, piece.speed)
+
+        self._call(f"adding the slow car of set piece {index}", add)
 
     def _amber(self, index: int, piece: AmberOnApproach, snapshot: Any) -> None:
         """Hurry the plan (through its ambers) to the learner's green, hold it, and turn it
@@ -244,6 +284,10 @@ def _check_on_network(piece: SetPiece, geometry: RoadGeometry) -> None:
         length = geometry.edge_length(piece.edge)
         if piece.position > length:
             raise CityError(f"{piece.position} m is beyond edge '{piece.edge}' ({length:.1f} m)")
+    elif isinstance(piece, SlowCar):
+        geometry.edge_length(piece.edge)  # the edge exists
+        if not (math.isfinite(piece.speed) and math.isfinite(piece.ahead)):
+            raise CityError("the speed and the distance ahead must be finite numbers")
     elif isinstance(piece, AmberOnApproach):
         if geometry.junction_type(piece.junction) != "traffic_light":
             raise CityError(f"junction '{piece.junction}' has no traffic light")
@@ -264,9 +308,14 @@ def _check_on_network(piece: SetPiece, geometry: RoadGeometry) -> None:
 
 
 def check_set_piece_on_route(piece: SetPiece, geometry: RoadGeometry, route: Sequence[str]) -> None:
-    """Raise `CityError` unless the learner meets `piece` on `route`: its junction is passed,
-    and an amber piece's signal turns the route's way through it from green to amber."""
+    """Raise `CityError` unless the learner meets `piece` on `route`: its junction is passed
+    (a slow car's edge is on it), and an amber piece's signal turns the route's way through
+    it from green to amber."""
     if isinstance(piece, StoppedCar):
+        return
+    if isinstance(piece, SlowCar):
+        if piece.edge not in route:
+            raise CityError(f"set piece {piece.kind}: edge '{piece.edge}' is not on the route")
         return
     passages = [
         i for i, edge in enumerate(route[:-1]) if geometry.edge_end_junction(edge) == piece.junction

@@ -1,7 +1,8 @@
 """Set pieces: traffic an examiner arranges on purpose, placed by where the learner is.
 
 A lesson may ask for a car standing on the road, a signal that turns amber as the learner
-comes up to it, or a car with priority that reaches a junction just after the learner.
+comes up to it, a car with priority that reaches a junction just after the learner, or a
+slow car that pulls in ahead of the learner.
 This module holds what a set piece is and how a lesson file writes it;
 `citydrive.city.director` puts them into SUMO.
 """
@@ -64,7 +65,22 @@ class PriorityCar:
     kind = "priority_car"
 
 
-SetPiece = StoppedCar | AmberOnApproach | PriorityCar
+@dataclass(frozen=True)
+class SlowCar:
+    """A car put in `ahead` metres in front of the learner, in its lane, the first tick the
+    learner is on `edge`; it drives on along the learner's route at `speed` at most (a car
+    to follow, or to close up on)."""
+
+    edge: str
+    speed: float
+    """[m/s]"""
+    ahead: float
+    """From the learner's front bumper to the car's rear [m]."""
+
+    kind = "slow_car"
+
+
+SetPiece = StoppedCar | AmberOnApproach | PriorityCar | SlowCar
 
 FIELDS: dict[str, dict[str, str]] = {
     StoppedCar.kind: {
@@ -82,6 +98,11 @@ FIELDS: dict[str, dict[str, str]] = {
         "route": "a list of two or more edge ids; the first one leads into the junction",
         "trigger_distance_m": "the learner's distance to the stop line when it is added (> 0)",
         "arrival_time_s": "seconds until it reaches the junction (> 0)",
+    },
+    SlowCar.kind: {
+        "edge": "the id of a route edge",
+        "speed_kmh": "its speed in km/h (> 0)",
+        "ahead_m": "metres from the learner's front to its rear (> 0)",
     },
 }
 """The keys of each kind of set piece (beside `kind`) and what each expects."""
@@ -139,6 +160,8 @@ def parse_set_piece(mapping: Any) -> SetPiece:
     if kind == AmberOnApproach.kind:
         amber = number("amber_s") if "amber_s" in mapping else None
         return AmberOnApproach(text("junction"), number("time_to_line_s"), amber)
+    if kind == SlowCar.kind:
+        return SlowCar(text("edge"), number("speed_kmh") / 3.6, number("ahead_m"))
     route = mapping["route"]
     if not isinstance(route, list) or len(route) < 2 or not all(isinstance(e, str) for e in route):
         raise SetPieceError("route", fields["route"], route)
@@ -162,6 +185,13 @@ def set_piece_document(piece: SetPiece) -> dict[str, Any]:
         if piece.amber_duration is not None:
             document["amber_s"] = piece.amber_duration
         return document
+    if isinstance(piece, SlowCar):
+        return {
+            "kind": piece.kind,
+            "edge": piece.edge,
+            "speed_kmh": round(piece.speed * 3.6, 6),
+            "ahead_m": piece.ahead,
+        }
     return {
         "kind": piece.kind,
         "junction": piece.junction,
@@ -183,6 +213,11 @@ def describe_set_piece(piece: SetPiece) -> str:
         return (
             f"the light at {piece.junction} turns amber{amber} when the car is "
             f"{piece.time_to_line:g} s from its line"
+        )
+    if isinstance(piece, SlowCar):
+        return (
+            f"a car driving at {piece.speed * 3.6:.0f} km/h pulls in {piece.ahead:g} m ahead "
+            f"of the car on {piece.edge}"
         )
     return (
         f"a car with priority along {' '.join(piece.route)} reaches {piece.junction} "

@@ -18,7 +18,9 @@ from citydrive.city.set_pieces import (
     AmberOnApproach,
     PriorityCar,
     SetPieceError,
+    SlowCar,
     StoppedCar,
+    describe_set_piece,
     parse_set_piece,
     set_piece_document,
 )
@@ -34,6 +36,7 @@ PIECES = [
     AmberOnApproach("J11", time_to_line=3.5, amber_duration=4.0),
     AmberOnApproach("J10", time_to_line=2.0),
     PriorityCar("J5", ("J10_J5", "J5_J2"), trigger_distance=30.0, arrival_time=6.5),
+    SlowCar("J2_J5", speed=30 / 3.6, ahead=20.0),
 ]
 
 
@@ -54,6 +57,8 @@ BAD = [
         "route",
         "two or more edge ids",
     ),
+    ({"kind": "slow_car", "edge": "J1_J2", "speed_kmh": 0, "ahead_m": 20}, "speed_kmh", "> 0"),
+    ({"kind": "slow_car", "edge": "J1_J2", "speed_kmh": 30}, "ahead_m", "present"),
 ]  # fmt: skip
 
 
@@ -176,6 +181,12 @@ REFUSED = [
          "trigger_distance_m": 30, "arrival_time_s": 60},
         "more than the 27.2 s edge 'J10_J5' takes",
     ),
+    (
+        "a slow car off the route",
+        ["J4_J1", "J1_J2", "J2_J5"],
+        {"kind": "slow_car", "edge": "J5_J4", "speed_kmh": 30, "ahead_m": 20},
+        "edge 'J5_J4' is not on the route",
+    ),
 ]  # fmt: skip
 
 
@@ -222,3 +233,26 @@ def test_a_second_piece_like_one_already_there_is_refused():
         with pytest.raises(CityError, match="already there"):
             city.add_set_piece(StoppedCar("J17_J14", 305.0))
         assert city.add_set_piece(StoppedCar("J17_J14", 320.0)) is not None
+
+
+def test_a_slow_car_pulls_in_ahead_and_the_careful_autopilot_follows_it(tmp_path):
+    piece = SlowCar("J2_J5", speed=30 / 3.6, ahead=20.0)  # on a 50 km/h street
+    said = "a car driving at 30 km/h pulls in 20 m ahead of the car on J2_J5"
+    assert describe_set_piece(piece) == said
+    spec = find_lesson("first-drive").with_overrides(duration=130.0, traffic_vph=0.0)
+    violations, ticks = _careful(tmp_path, dataclasses.replace(spec, set_pieces=(piece,)))
+    assert violations == []
+    on_edge = [t for t in ticks if t["edge"] == "J2_J5"]
+    assert on_edge[1]["leader_gap"] == pytest.approx(20.0, abs=2.0), "it pulls in 20 m ahead"
+    following = [t for t in on_edge if t["lane_pos"] > 150.0]
+    assert following and max(t["speed"] for t in following) < 32 / 3.6, "held to its speed"
+    assert min(t["leader_gap"] / t["speed"] for t in following) > 1.5, "two seconds behind"
+
+
+def test_tailgating_a_slow_car_is_one_following_distance_fault(tmp_path):
+    spec = find_lesson("first-drive").with_overrides(
+        duration=130.0, traffic_vph=0.0, misbehave=("tailgate@edge=J2_J5",)
+    )
+    pieces = (SlowCar("J2_J5", speed=30 / 3.6, ahead=20.0),)
+    violations, _ = _careful(tmp_path, dataclasses.replace(spec, set_pieces=pieces))
+    assert [(v["rule"], v["edge"]) for v in violations] == [("following_distance", "J2_J5")]
