@@ -1,48 +1,293 @@
 """The rule matrix: each misbehaviour demonstration against each rule, violation counts.
 
-    python tools/rule_matrix.py
+    python tools/rule_matrix.py [--zoo] [--networks a,b,c] [--seed N] [--workers N] [--out DIR]
 
 Prints a Markdown table for BENCHMARKS.md; the diagonal should be 1 and the rest 0. A last
 row drives every shipped lesson carefully (no knob), which should give no violation.
+
+With ``--zoo`` every knob is also demonstrated on the zoo's networks (`citydrive.city.zoo`,
+all but the artificial city unless ``--networks`` names some): the careful lesson made on
+the spot (`spot_lesson`, seed ``--seed``) is driven on each network, its log gives the place
+for each knob (`citydrive.lesson.zoo_demonstrations`), and the same lesson is driven again
+with the knob there. Where a network has no place for a knob with that seed, the next two
+seeds are tried; a knob placed on fewer than three networks is also tried on networks built
+from the same recipes with other seeds (``name/n2``: net seed 2). A second table has one row
+per knob and network, and a summary line. Every lesson runs in its own process (libsumo holds
+one simulation per process).
 """
 
 from __future__ import annotations
 
+import argparse
+import hashlib
 import json
+import multiprocessing
+import os
+import sys
 import tempfile
+import time
+import traceback
+import xml.etree.ElementTree as ET
 from collections import Counter
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
+from citydrive.city import CityError, RoadGeometry
+from citydrive.city.zoo import ZOO, build_network
+from citydrive.lesson.careful_run import CarefulRun
 from citydrive.lesson.catalogue import find_lesson, lesson_files
 from citydrive.lesson.demonstrations import DEMONSTRATIONS
-from citydrive.lesson.loop import run_lesson
+from citydrive.lesson.spec import spot_lesson
+from citydrive.lesson.zoo_demonstrations import FINDERS, KNOB_RULES, NoPlace, plan_demonstration
 from citydrive.rules.registry import RULE_CLASSES
 
+DEFAULT_OUT = Path(tempfile.gettempdir()) / "citydrive-rule-matrix"
+ROUTE_LENGTH = 3000.0
+"""Route of the zoo lessons [m] (shorter where a network has no route that long)."""
+ROUTE_SHARES = (1.0, 0.75, 0.5, 1 / 3)
+SEEDS_PER_NETWORK = 3
+"""Seeds tried on a network for a knob without a place there."""
+NETWORKS_PER_KNOB = 3
+"""Each knob is demonstrated on at least this many zoo networks."""
+NET_SEEDS = (1, 2, 3)
+"""Seeds of the zoo's network builds tried, in turn, for knobs short of networks."""
+RULES = list(RULE_CLASSES)
 
-def counts(spec) -> Counter:
-    """Violations per rule of one lesson."""
-    with tempfile.TemporaryDirectory() as out:
-        run_lesson(spec, Path(out))
-        report = json.loads((Path(out) / "violations.json").read_text())
-    return Counter(v["rule"] for v in report["violations"])
 
+def run_task(task: dict) -> dict:
+    """One lesson (in a worker process): the violations by rule and how it ended; never
+    raises."""
+    row = {**task, "counts": {}, "violations": [], "reason": "", "error": None}
+    started = time.perf_counter()
+    try:
+        from citydrive.lesson.loop import run_lesson
 
-def main() -> None:
-    rules = list(RULE_CLASSES)
-    print("| scenario | " + " | ".join(rules) + " |")
-    print("|---|" + "---|" * len(rules))
-    for demo in DEMONSTRATIONS:
-        found = counts(demo.lesson_spec())
-        print(
-            f"| `{demo.knob}` ({demo.lesson}) | " + " | ".join(str(found[r]) for r in rules) + " |"
+        outcome = run_lesson(task["spec"], Path(task["out"]))
+        report = json.loads((Path(task["out"]) / "violations.json").read_text())
+        row["violations"] = [(v["rule"], v["t_start"], v["edge"]) for v in report["violations"]]
+        row["counts"] = dict(Counter(v["rule"] for v in report["violations"]))
+        row["reason"] = outcome.reason
+    except Exception as error:
+        where = traceback.extract_tb(error.__traceback__)[-1]
+        row["error"] = (
+            f"{type(error).__name__}: {error} ({Path(where.filename).name}:{where.lineno})"
         )
-    careful = Counter()
+    row["wall_s"] = time.perf_counter() - started
+    row.pop("spec")
+    return row
+
+
+def run_all(tasks: list[dict], workers: int, what: str = "lessons") -> list[dict]:
+    """Every task's row, in order, `workers` lessons at a time, one process each."""
+    if not tasks:
+        return []
+    print(f"  {len(tasks)} {what}", file=sys.stderr, flush=True)
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1) as pool:
+        return list(pool.map(run_task, tasks))
+
+
+def cells(counts: dict) -> str:
+    return " | ".join(str(counts.get(rule, 0)) for rule in RULES)
+
+
+def city_table(workers: int, out: Path) -> None:
+    """The artificial city's demonstrations and the careful shipped lessons."""
+    tasks = [
+        {"spec": demo.lesson_spec(), "out": str(out / "city" / f"demo{i}")}
+        for i, demo in enumerate(DEMONSTRATIONS)
+    ]
     names = lesson_files()
-    for name in names:
-        careful += counts(find_lesson(name))
-    row = " | ".join(str(careful[r]) for r in rules)
-    print(f"| careful, all {len(names)} shipped lessons | {row} |")
+    tasks += [{"spec": find_lesson(n), "out": str(out / "city" / f"careful-{n}")} for n in names]
+    rows = run_all(tasks, workers, "artificial-city lessons")
+    print("| scenario | " + " | ".join(RULES) + " |")
+    print("|---|" + "---|" * len(RULES))
+    for demo, row in zip(DEMONSTRATIONS, rows, strict=False):
+        print(f"| `{demo.knob}` ({demo.lesson}) | {cells(row['counts'])} |" + error(row))
+    careful = Counter()
+    for row in rows[len(DEMONSTRATIONS) :]:
+        careful.update(row["counts"])
+    print(f"| careful, all {len(names)} shipped lessons | {cells(careful)} |")
+
+
+def error(row: dict) -> str:
+    return f" error: {row['error']}" if row.get("error") else ""
+
+
+def fingerprint(path: Path) -> str:
+    """The network's XML without its comments (which name the build's options and seed)."""
+    return hashlib.sha256(ET.tostring(ET.parse(path).getroot())).hexdigest()
+
+
+class Zoo:
+    """The zoo networks tried, their careful runs and the knobs' places on them."""
+
+    def __init__(self, names: list[str], seed: int, workers: int, out: Path):
+        self.names, self.seed, self.workers, self.out = names, seed, workers, out
+        self.networks: dict[str, Path] = {}
+        """label -> net file, in the order tried."""
+        self.prints: set[str] = set()
+        self.geometries: dict[str, RoadGeometry] = {}
+        self.careful: dict[tuple[str, int], tuple[CarefulRun | None, float, str]] = {}
+        """(label, seed) -> (careful run or None, route length [m], why none)."""
+
+    def add_networks(self, net_seed: int) -> list[str]:
+        """Build the recipes with `net_seed`; the labels of those unlike any before."""
+        added = []
+        for recipe in (r for r in ZOO if r.name in self.names):
+            path = build_network(recipe, self.out / "networks", net_seed)
+            if (print_ := fingerprint(path)) in self.prints:
+                continue
+            self.prints.add(print_)
+            label = recipe.name if net_seed == 1 else f"{recipe.name}/n{net_seed}"
+            self.networks[label] = path
+            added.append(label)
+        return added
+
+    def drive_careful(self, pairs: list[tuple[str, int]]) -> None:
+        """Drive the careful lessons of (network label, seed) not yet driven."""
+        tasks = []
+        for label, seed in dict.fromkeys(p for p in pairs if p not in self.careful):
+            net = self.networks[label]
+            length = route_length(net, seed)
+            if length is None:
+                self.careful[label, seed] = (None, 0.0, "no route of 1 km or more")
+                continue
+            spec = spot_lesson(net, length, seed)
+            out = self.out / "careful" / f"{label.replace('/', '-')}-s{seed}"
+            tasks.append(
+                {"spec": spec, "out": str(out), "label": label, "seed": seed, "length": length}
+            )
+        for row in run_all(tasks, self.workers, "careful zoo lessons"):
+            key = (row["label"], row["seed"])
+            if row["error"]:
+                self.careful[key] = (None, row["length"], f"careful run failed: {row['error']}")
+            else:
+                self.careful[key] = (CarefulRun.read(Path(row["out"])), row["length"], "")
+
+    def place(self, knob: str, label: str, seed: int):
+        """(demonstration, route length) of `knob` on `label` with `seed`, or (None, why)."""
+        run, length, why = self.careful[label, seed]
+        if run is None:
+            return None, why
+        try:
+            if label not in self.geometries:
+                self.geometries[label] = RoadGeometry.load(self.networks[label])
+            demo = plan_demonstration(knob, run, self.geometries[label])
+        except NoPlace as error:
+            return None, str(error)
+        return demo, length
+
+
+def route_length(net: Path, seed: int) -> float | None:
+    """The longest of `ROUTE_SHARES` of `ROUTE_LENGTH` the network has a route of [m]."""
+    import numpy as np
+
+    geometry = RoadGeometry.load(net)
+    for share in ROUTE_SHARES:
+        try:  # the lesson draws the same route: the same length and seed
+            geometry.route_of_length(ROUTE_LENGTH * share, np.random.default_rng(seed))
+        except (CityError, ValueError):
+            continue
+        return ROUTE_LENGTH * share
+    return None
+
+
+def plan_zoo(zoo: Zoo) -> list[dict]:
+    """Rows of the zoo table: a demonstration (with `spec`) or why there is none."""
+    rows: dict[tuple[str, str], dict] = {}
+    knobs = list(FINDERS)
+    for net_seed in NET_SEEDS:
+        short = [k for k in knobs if placed(rows, k) < NETWORKS_PER_KNOB]
+        if not short:
+            break
+        labels = zoo.add_networks(net_seed)
+        for offset in range(SEEDS_PER_NETWORK):
+            seed = zoo.seed + offset
+            wanted = [(k, n) for k in short for n in labels if not rows.get((k, n), {}).get("demo")]
+            if not wanted:
+                break
+            zoo.drive_careful([(n, seed) for _, n in wanted])
+            for knob, label in wanted:
+                demo, detail = zoo.place(knob, label, seed)
+                if demo is not None:
+                    rows[knob, label] = {"demo": demo, "length": detail, "seed": seed}
+                else:
+                    tried = f"seed {zoo.seed}" if offset == 0 else f"seeds {zoo.seed}-{seed}"
+                    rows[knob, label] = {"why": f"no place ({tried}): {detail}"}
+    ordered = []
+    for knob in knobs:
+        for label in zoo.networks:
+            if (knob, label) in rows:
+                ordered.append({"knob": knob, "network": label, **rows[knob, label]})
+    return ordered
+
+
+def placed(rows: dict, knob: str) -> int:
+    return sum(1 for (k, _), row in rows.items() if k == knob and row.get("demo"))
+
+
+def zoo_table(zoo: Zoo) -> None:
+    """Plan, drive and print the zoo's demonstrations."""
+    plans = plan_zoo(zoo)
+    tasks = []
+    for row in plans:
+        if "demo" in row:
+            demo = row["demo"]
+            name = f"{row['network'].replace('/', '-')}-s{row['seed']}-{row['knob']}"
+            spec = demo.lesson_spec(zoo.networks[row["network"]], row["length"], row["seed"])
+            tasks.append({"spec": spec, "out": str(zoo.out / "demos" / name)})
+    results = iter(run_all(tasks, zoo.workers, "zoo demonstrations"))
+    print("| knob | network | seed | place | " + " | ".join(RULES) + " |")
+    print("|---|---|---|---|" + "---|" * len(RULES))
+    diagonal = demonstrated = off = 0
+    networks: dict[str, int] = Counter()
+    for row in plans:
+        if "demo" not in row:
+            print(f"| `{row['knob']}` | {row['network']} | | {row['why']} |" + " |" * len(RULES))
+            continue
+        demo, result = row["demo"], next(results)
+        counts = result["counts"]
+        demonstrated += 1
+        hit = counts.get(demo.rule, 0) == 1 and not result["error"]
+        diagonal += hit
+        networks[row["knob"]] += 1
+        off += sum(n for rule, n in counts.items() if rule != demo.rule)
+        pieces = "".join(f" + {piece.kind}" for piece in demo.set_pieces)
+        print(
+            f"| `{row['knob']}` | {row['network']} | {row['seed']} | `{demo.knob}`{pieces} "
+            f"| {cells(counts)} |" + error(result)
+        )
+    print()
+    print(f"diagonal {diagonal} of {demonstrated}, off-diagonal {off}")
+    fewer = [k for k in FINDERS if networks[k] < NETWORKS_PER_KNOB]
+    if fewer:
+        print(f"on fewer than {NETWORKS_PER_KNOB} networks: {', '.join(fewer)}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--zoo", action="store_true", help="also demonstrate on the zoo")
+    parser.add_argument("--networks", help="comma-separated zoo names (default: all but the city)")
+    parser.add_argument("--seed", type=int, default=1, help="seed of the zoo lessons")
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="networks and lessons")
+    args = parser.parse_args(argv)
+    known = [recipe.name for recipe in ZOO]
+    names = args.networks.split(",") if args.networks else known[1:]
+    if unknown := set(names) - set(known):
+        print(f"rule_matrix: no zoo network {', '.join(sorted(unknown))}", file=sys.stderr)
+        return 2
+    assert set(FINDERS) == set(KNOB_RULES), "every knob has a place finder"
+    workers = max(1, args.workers)
+    started = time.perf_counter()
+    city_table(workers, args.out)
+    if args.zoo:
+        print()
+        zoo_table(Zoo(names, args.seed, workers, args.out))
+    print(f"\n{time.perf_counter() - started:.0f} s with {workers} workers", file=sys.stderr)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
