@@ -15,6 +15,7 @@ import numpy as np
 
 from citydrive.cars.spec import CarSpec
 from citydrive.drivers import passing
+from citydrive.drivers.following import emergency, following_speed, path_leader
 from citydrive.drivers.junction_driving import (
     COMFORT_DECELERATION,
     PREVIEW_TIME,
@@ -38,14 +39,6 @@ INDICATE_BEFORE = 40.0
 """Indicate this far before a turn [m] (and at least 3 s before)."""
 MOVE_OFF_SIGNAL = 2.0
 """At the start the car stands this long with the left indicator on before moving off [s]."""
-EMERGENCY_DECELERATION = 3.0
-"""Closing on the vehicle ahead so fast that matching its speed needs more than this calls
-for full braking [m/s^2]."""
-EMERGENCY_GAP = 1.5
-"""The gap full braking keeps to the vehicle ahead [m]."""
-LEADER_MAX_HEADING = math.radians(60.0)
-"""A vehicle SUMO names as leader whose heading differs from the car's by more than this is
-crossing its path (a junction foe), not ahead of it in its lane [rad]."""
 OFF_ROAD_BEYOND = 2.5
 """The off_road knob steers the car's centre this far beyond the lane's right edge [m]."""
 OFFSET_RATE = 2.0
@@ -145,16 +138,16 @@ class Autopilot:
             target = min(target, HESITATE_SHARE * snapshot.speed_limit)
         if t < MOVE_OFF_SIGNAL:
             target, indicator = 0.0, "left"  # look and signal before moving off
-        emergency = (
+        closing_in = (
             snapshot is not None
             and "ignore_leader" not in self._active
             and not self._passing_leader(snapshot)
-            and _emergency(state, _path_leader(snapshot))
+            and emergency(state, path_leader(snapshot))
         )
         harsh = "harsh_brake" in self._active
         # braking harshly, the pedal work stops as in an emergency: it puts the clutch in and
         # first gear once slow, and moves off in first gear afterwards (not stalling in third)
-        pedals = self.pedal_work.pedals(t, state, 0.0 if harsh else target, emergency or harsh)
+        pedals = self.pedal_work.pedals(t, state, 0.0 if harsh else target, closing_in or harsh)
         if harsh:
             return Controls(
                 steer=steer,
@@ -259,13 +252,13 @@ class Autopilot:
             if "tailgate" in self._active:
                 # braking room counted from only the short gap ahead, not the pedals' lag:
                 # with that margin the car would keep about 0.9 s behind, not 0.4 s
-                following = _following_speed(
-                    v, _path_leader(snapshot), TAILGATE_TIME_GAP, TAILGATE_GAP, TAILGATE_TIME_GAP
+                following = following_speed(
+                    v, path_leader(snapshot), TAILGATE_TIME_GAP, TAILGATE_GAP, TAILGATE_TIME_GAP
                 )
             elif "ignore_leader" in self._active or self._passing_leader(snapshot):
                 following = math.inf
             else:
-                following = _following_speed(v, _path_leader(snapshot), TIME_GAP, STANDSTILL_GAP)
+                following = following_speed(v, path_leader(snapshot), TIME_GAP, STANDSTILL_GAP)
             target = min(target, following, self._passing_speed(snapshot))
             target = min(target, self._lane_change_speed(snapshot, along))
         return target
@@ -378,47 +371,3 @@ def _oncoming_meeting(snapshot: Any) -> float:
             closing = max(ego.speed, 0.0) + max(other.speed, 0.0)
             soonest = min(soonest, ahead / max(closing, 0.1))
     return soonest
-
-
-def _path_leader(snapshot: Any) -> Any:
-    """The snapshot's leader if it drives along the car's way; None for a vehicle crossing
-    it (SUMO names junction foes as leaders; gap acceptance deals with those)."""
-    leader = snapshot.leader
-    if leader is None:
-        return None
-    heading = snapshot.ego.heading
-    for other in snapshot.nearby:
-        if other.id == leader.vehicle_id:
-            turn = math.atan2(math.sin(other.heading - heading), math.cos(other.heading - heading))
-            return leader if abs(turn) <= LEADER_MAX_HEADING else None
-    return leader
-
-
-def _following_speed(
-    v: float, leader: Any, time_gap: float, standstill_gap: float, preview: float = PREVIEW_TIME
-) -> float:
-    """Speed that keeps `time_gap` [s] plus `standstill_gap` [m] to the leader, approached
-    smoothly, the braking room counted from where the car is `preview` [s] later [m/s]."""
-    if leader is None:
-        return math.inf
-    spare = leader.gap - standstill_gap
-    if spare <= 0.0:
-        return 0.0
-    # braking room counted from where the pedals' lag will have carried the car
-    room = max(spare - v * preview, 0.0)
-    return max(
-        0.0, min(spare / time_gap, math.sqrt(leader.speed**2 + 2 * COMFORT_DECELERATION * room))
-    )
-
-
-def _emergency(state: VehicleState, leader: Any) -> bool:
-    """True when the vehicle ahead closes in faster than planned braking can answer: the
-    deceleration that matches its speed within the gap (less `EMERGENCY_GAP`) is over
-    `EMERGENCY_DECELERATION`, or it is closer than `EMERGENCY_GAP` while not pulling away."""
-    if leader is None or state.speed < 1.0:
-        return False
-    closing = state.speed - leader.speed
-    room = leader.gap - EMERGENCY_GAP
-    if room <= 0.0:
-        return closing >= 0.0
-    return closing > 0.0 and closing * closing / (2.0 * room) > EMERGENCY_DECELERATION

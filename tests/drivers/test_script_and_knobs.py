@@ -14,12 +14,8 @@ import pytest
 from citydrive.cars import load_car
 from citydrive.city import RoadGeometry
 from citydrive.city.snapshot import NearbyVehicle
-from citydrive.drivers.autopilot import (
-    TAILGATE_GAP,
-    TAILGATE_TIME_GAP,
-    Autopilot,
-    _following_speed,
-)
+from citydrive.drivers.autopilot import TAILGATE_GAP, TAILGATE_TIME_GAP, Autopilot
+from citydrive.drivers.following import following_speed
 from citydrive.drivers.misbehaviour import Misbehaviour, parse_knob
 from citydrive.drivers.route_path import RoutePath, path_turn_radius
 from citydrive.drivers.script import ScriptFileError, ScriptSource
@@ -159,7 +155,7 @@ def test_tailgating_keeps_well_under_a_second_behind():
     # Counted from where the pedals' lag carries the car, the braking room kept a tailgater
     # about 0.9 s behind a slower car, not the knob's 0.4 s.
     leader = SimpleNamespace(gap=1.5 + 0.6 * 8.33, speed=8.33)  # 0.78 s behind at 8.33 m/s
-    tailgating = _following_speed(8.33, leader, TAILGATE_TIME_GAP, TAILGATE_GAP, TAILGATE_TIME_GAP)
+    tailgating = following_speed(8.33, leader, TAILGATE_TIME_GAP, TAILGATE_GAP, TAILGATE_TIME_GAP)
     assert tailgating > 8.33, "still closing up"
-    with_the_lag = _following_speed(8.33, leader, TAILGATE_TIME_GAP, TAILGATE_GAP)
+    with_the_lag = following_speed(8.33, leader, TAILGATE_TIME_GAP, TAILGATE_GAP)
     assert with_the_lag == pytest.approx(8.33), "comes no closer"
