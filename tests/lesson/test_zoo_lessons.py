@@ -34,3 +34,20 @@ def test_the_careful_autopilot_drives_a_zoo_network_without_a_fault(name, tmp_pa
     last = record.ticks[-1]
     assert abs(last["speed"]) < 0.5, "stopped at the end of the route"
     assert last["lane"] is not None and not last["lane"].startswith(":"), "clear of the junction"
+
+
+def test_the_seed_draws_the_route_and_the_background_traffic(tmp_path):
+    """`--seed` on a network lesson changes the traffic too; the header records both seeds."""
+    from citydrive.cli.main import main
+
+    net = build_network(next(r for r in ZOO if r.name == "grid-turnarounds"), tmp_path / "net")
+    routes = {}
+    for seed in (1, 2):
+        out = tmp_path / f"s{seed}"
+        command = ["lesson", "run", "--network", str(net), "--route-km", "0.6"]
+        assert main([*command, "--seed", str(seed), "--no-history", "--out", str(out)]) == 0
+        header = read_log(out).header
+        assert header["lesson"]["seed"] == seed
+        assert header["lesson"]["traffic"]["seed"] == seed
+        routes[seed] = json.loads((out / "lesson.json").read_text())["route_edges"]
+    assert routes[1] != routes[2], "another seed draws another route"
