@@ -44,7 +44,7 @@ def test_the_seed_draws_the_route_and_the_background_traffic(tmp_path):
     routes = {}
     for seed in (1, 2):
         out = tmp_path / f"s{seed}"
-        command = ["lesson", "run", "--network", str(net), "--route-km", "0.6"]
+        command = ["lesson", "run", "--network", str(net), "--route-km", "0.6", "--headless"]
         assert main([*command, "--seed", str(seed), "--no-history", "--out", str(out)]) == 0
         header = read_log(out).header
         assert header["lesson"]["seed"] == seed
