@@ -4,13 +4,16 @@
 Usage (from the repository root)::
 
     python tools/network_zoo.py [--networks a,b] [--seeds 1,2,3] [--route-km 3]
-        [--duration S] [--net-seed N] [--workers N] [--out DIR] [--json FILE]
+        [--duration S] [--net-seed N] [--turnarounds] [--workers N] [--out DIR] [--json FILE]
 
 Builds the zoo (`citydrive.city.zoo`) into ``OUT/networks``, then runs one headless lesson
 per network and seed: a route of ``--route-km`` (or the longest of 3/4, 1/2, 1/3, 1/6 of
 it that the network has), a Civic, 200 vehicles/h of traffic, driven to the end of the
 route (or for at most ``--duration`` seconds). ``--net-seed`` builds other networks from
-the same recipes. Each lesson runs in its own process (libsumo holds one simulation per
+the same recipes. ``--turnarounds`` drives U-turn lessons instead: per seed, one of the
+network's turnarounds a Civic can make (drawn from the seed), with a road of at least
+`UTURN_ROAD` before and after it; it first prints how many turnarounds each network has
+and at how many a Civic fits. Each lesson runs in its own process (libsumo holds one simulation per
 process) and keeps its files in ``OUT/lessons/<network>-n<net seed>-s<seed>/``. Prints a
 Markdown table of the lessons, one of totals per network and a grand total; ``--json``
 writes every lesson's row.
@@ -30,12 +33,15 @@ import xml.etree.ElementTree as ET
 from collections import Counter
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
+from dataclasses import replace
 from pathlib import Path
 
 from citydrive.city import CityError
 from citydrive.city.zoo import ZOO, build_zoo
 
 DEFAULT_OUT = Path(tempfile.gettempdir()) / "citydrive-zoo"
+UTURN_ROAD = 40.0
+"""A U-turn lesson has at least this much road before and after the turnaround [m]."""
 ROUTE_SHARES = (1.0, 0.75, 0.5, 1 / 3, 1 / 6)
 """Route lengths tried, as shares of --route-km, until the network has one."""
 
@@ -53,23 +59,18 @@ def run_one(task: dict) -> dict:
 
         net = Path(task["net"])
         geometry = RoadGeometry.load(net)
-        for share in ROUTE_SHARES:
-            length = task["route_km"] * 1000.0 * share
-            try:  # the lesson draws the same route: the same length and seed
-                geometry.route_of_length(length, np.random.default_rng(task["seed"]))
-            except Exception as why:
-                no_route = why
-                continue
-            row["asked_m"] = length
-            break
+        rng = np.random.default_rng(task["seed"])
+        if task.get("turnarounds"):
+            edges = uturn_route(geometry, rng)
+            row["asked_m"] = geometry.route_length(edges)
+            spec = replace(spot_lesson(net, 0.0, task["seed"]), route_edges=edges)
+            spec = replace(spec, route_length=None)
         else:
-            raise no_route
-        spec = spot_lesson(net, row["asked_m"], task["seed"]).with_overrides(
-            duration=task["duration"]
-        )
+            row["asked_m"] = route_length_on(geometry, task)
+            spec = spot_lesson(net, row["asked_m"], task["seed"])
         out = Path(task["out_dir"])
         started = time.perf_counter()
-        run_lesson(spec, out)
+        run_lesson(spec.with_overrides(duration=task["duration"]), out)
         row["wall_s"] = time.perf_counter() - started
         summary = json.loads((out / "summary.json").read_text(encoding="utf-8"))
         violations = json.loads((out / "violations.json").read_text(encoding="utf-8"))
@@ -90,6 +91,63 @@ def run_one(task: dict) -> dict:
             f"{type(error).__name__}: {error} ({Path(where.filename).name}:{where.lineno})"
         )
     return row
+
+
+def route_length_on(geometry, task: dict) -> float:
+    """The longest of the `ROUTE_SHARES` of the task's route length the network has [m]:
+    the lesson draws the same route from the same length and seed."""
+    import numpy as np
+
+    for share in ROUTE_SHARES:
+        length = task["route_km"] * 1000.0 * share
+        try:
+            geometry.route_of_length(length, np.random.default_rng(task["seed"]))
+        except CityError as why:
+            no_route = why
+            continue
+        return length
+    raise no_route
+
+
+def uturn_places(geometry) -> tuple[list[tuple[str, str, str, str]], int]:
+    """Routes (road before, road in, road back, road after) through each turnaround of the
+    network that a Civic can make, with at least `UTURN_ROAD` m of road before and after,
+    and the number of the network's turnarounds open to cars."""
+    from citydrive.cars import load_car
+    from citydrive.city.turnaround import turnaround_links
+
+    car = load_car("civic")
+    graph = geometry.drive_graph
+    places, turnarounds = [], 0
+    for edge in sorted(geometry.passenger_edges):
+        back = geometry.opposite_edge(edge)
+        if back is None or not turnaround_links(geometry, edge, back):
+            continue
+        turnarounds += 1
+        before = sorted(
+            e for e in geometry.passenger_edges
+            if graph.follows(e, edge) and geometry.edge_length(e) >= UTURN_ROAD
+        )  # fmt: skip
+        after = sorted(
+            e for e, _ in graph.next_edges(back) if geometry.edge_length(e) >= UTURN_ROAD
+        )
+        if not before or not after or geometry.edge_length(edge) < UTURN_ROAD:
+            continue
+        route = (before[0], edge, back, after[0])
+        try:
+            geometry.check_route(route, car)
+        except CityError:
+            continue
+        places.append(route)
+    return places, turnarounds
+
+
+def uturn_route(geometry, rng) -> tuple[str, ...]:
+    """One of the network's U-turn routes (`uturn_places`), drawn with `rng`."""
+    places, turnarounds = uturn_places(geometry)
+    if not places:
+        raise CityError(f"none of the {turnarounds} turnarounds of the network fits a Civic")
+    return places[int(rng.integers(len(places)))]
 
 
 def run_all(tasks: list[dict], workers: int) -> list[dict]:
@@ -242,6 +300,18 @@ def print_networks(paths: dict[str, Path]) -> None:
     print()
 
 
+def print_uturn_places(paths: dict[str, Path]) -> None:
+    """How many turnarounds each network has and through how many a Civic's U-turn fits."""
+    from citydrive.city import RoadGeometry
+
+    print("| network | turnarounds open to cars | U-turn routes a Civic fits |")
+    print("|---|---|---|")
+    for name, path in paths.items():
+        places, turnarounds = uturn_places(RoadGeometry.load(path))
+        print(f"| {name} | {turnarounds} | {len(places)} |")
+    print()
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--networks", help="comma-separated zoo names (default: all)")
@@ -252,6 +322,9 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument(
         "--net-seed", type=int, default=1, help="seed the zoo's networks are built with"
+    )
+    parser.add_argument(
+        "--turnarounds", action="store_true", help="U-turn lessons instead of drawn routes"
     )
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="networks and lessons")
@@ -269,12 +342,15 @@ def main(argv: list[str] | None = None) -> int:
     built = time.perf_counter() - started
     print(f"zoo of {len(paths)} networks ready in {built:.1f} s in {args.out / 'networks'}\n")
     print_networks(paths)
+    if args.turnarounds:
+        print_uturn_places(paths)
     sys.stdout.flush()
     tasks = [
         {
             "network": name, "net": str(path), "seed": seed, "route_km": args.route_km,
-            "duration": args.duration,
-            "out_dir": str(args.out / "lessons" / f"{name}-n{args.net_seed}-s{seed}"),
+            "duration": args.duration, "turnarounds": args.turnarounds,
+            "out_dir": str(args.out / ("uturns" if args.turnarounds else "lessons")
+                           / f"{name}-n{args.net_seed}-s{seed}"),
         }
         for name, path in paths.items()
         for seed in seeds

@@ -102,7 +102,7 @@ class City:
     ):
         self.net_path = Path(net_path)
         self.geometry = geometry if geometry is not None else RoadGeometry.load(self.net_path)
-        self.geometry.check_route(route_edges)
+        self.geometry.check_route(route_edges, ego_car)
         if warmup < 0:
             raise CityError(f"warm-up must be >= 0 s, got {warmup}")
         self.seed = int(seed)

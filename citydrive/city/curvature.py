@@ -12,8 +12,10 @@ import bisect
 import itertools
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
-from citydrive.city.geometry import RoadGeometry
+if TYPE_CHECKING:
+    from citydrive.city.geometry import RoadGeometry
 
 WINDOW = 10.0
 """Arc length the turning angles are summed over [m]."""

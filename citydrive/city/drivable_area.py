@@ -18,9 +18,13 @@ import itertools
 import math
 import weakref
 from collections.abc import Iterable, Sequence
+from typing import TYPE_CHECKING
 
 from citydrive.city.curvature import bend_sweeps
-from citydrive.city.geometry import PASSENGER, RoadGeometry
+from citydrive.city.drive_graph import PASSENGER
+
+if TYPE_CHECKING:
+    from citydrive.city.geometry import RoadGeometry
 
 CELL_SIZE = 10.0
 """Side of a grid cell [m]."""
@@ -139,9 +143,13 @@ class DrivableArea:
 
     def _add_link(self, link) -> None:
         """Add the way of a sumolib link across its junction, from `BEND_REACH` before the
-        stop line to `BEND_REACH` after the junction, with the room a car sweeps in it."""
+        stop line to `BEND_REACH` after the junction, with the room a car sweeps in it.
+        A turnaround's link is left out: its curve is far tighter than any car turns, and a
+        car that turns round has to find the room on the roads and the junction itself."""
         to_lane = link.getToLane()
         if not to_lane.allows(PASSENGER) or not link.getViaLaneID():
+            return
+        if link.getDirection() in ("t", "T"):
             return
         path = _tail([(float(p[0]), float(p[1])) for p in link.getFromLane().getShape()])
         lane = self._net_lane(link.getViaLaneID())

@@ -11,6 +11,9 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:
     from citydrive.city.geometry import Connection, RoadGeometry
 
+PASSENGER = "passenger"
+"""The SUMO vehicle class routes are made for."""
+
 TURNAROUNDS = ("t", "T")
 """SUMO link directions of a turnaround (right- and left-hand traffic)."""
 

@@ -16,17 +16,20 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import sumolib
 
 from citydrive.city import routes
-from citydrive.city.drive_graph import DriveGraph
+from citydrive.city.drive_graph import PASSENGER, DriveGraph
 from citydrive.city.errors import CityError
 from citydrive.city.pose import Pose
 from citydrive.physics.types import Indicator
 
-PASSENGER = routes.PASSENGER
+if TYPE_CHECKING:
+    from citydrive.cars.spec import CarSpec
+
 """The SUMO vehicle class of the learner's car and of the background traffic."""
 
 DIRECTION_PREFERENCE: dict[str, tuple[str, ...]] = {
@@ -413,9 +416,10 @@ class RoadGeometry:
         """Sum of the edge lengths of a route, junction interiors not counted [m]."""
         return routes.route_length(self, edges)
 
-    def check_route(self, edges: Sequence[str]) -> None:
-        """Raise `CityError` unless `edges` is a drivable chain of normal edges."""
-        routes.check_route(self, edges)
+    def check_route(self, edges: Sequence[str], car: CarSpec | None = None) -> None:
+        """Raise `CityError` unless `edges` is a drivable chain of normal edges (with a
+        turnaround only where `car` can make it)."""
+        routes.check_route(self, edges, car)
 
     def shortest_route(self, from_edge: str, to_edge: str) -> list[str] | None:
         """Shortest drivable route between two edges (both included), None if there is none."""

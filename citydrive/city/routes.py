@@ -22,12 +22,11 @@ import numpy as np
 from citydrive.city.drive_graph import TURNAROUNDS, drivable_links
 from citydrive.city.errors import CityError
 from citydrive.city.pose import Pose
+from citydrive.city.turnaround import turnaround_links, turnaround_path
 
 if TYPE_CHECKING:
+    from citydrive.cars.spec import CarSpec
     from citydrive.city.geometry import Connection, RoadGeometry
-
-PASSENGER = "passenger"
-"""The SUMO vehicle class routes are made for."""
 
 LANE_CHANGE_SPAN = (0.3, 0.7)
 """Where along an edge a centre line moves over to the lane the next turn needs, as
@@ -54,10 +53,11 @@ def route_length(geometry: RoadGeometry, edges: Iterable[str]) -> float:
     return sum(geometry.edge_length(e) for e in edges)
 
 
-def check_route(geometry: RoadGeometry, edges: Sequence[str]) -> None:
+def check_route(geometry: RoadGeometry, edges: Sequence[str], car: CarSpec | None = None) -> None:
     """Raise `CityError` unless `edges` is a chain of normal edges a passenger car may drive:
-    every edge has a car lane, every link allows cars, and no link is a turnaround or a
-    hairpin; the message names the edges."""
+    every edge has a car lane, every link allows cars, no link is a hairpin, and no link is
+    a turnaround unless `car` is given, the network has a turnaround for cars there and the
+    car can turn round in it (`turnaround.turnaround_path`); the message names the edges."""
     if not edges:
         raise CityError("the route is empty")
     for edge_id in edges:
@@ -68,23 +68,42 @@ def check_route(geometry: RoadGeometry, edges: Sequence[str]) -> None:
         if edge_id not in geometry.passenger_edge_set:
             raise CityError(f"route edge '{edge_id}' has no lane a passenger car may use")
     graph = geometry.drive_graph
+    turnarounds = False
     for here, there in itertools.pairwise(edges):
         if graph.follows(here, there):
+            continue
+        if car is not None and turnaround_links(geometry, here, there):
+            turnarounds = True
             continue
         links = [
             c for c in geometry.edge_connections(here) if geometry.lane(c.to_lane).edge_id == there
         ]
-        if not links:
-            raise CityError(f"route edge '{there}' does not follow '{here}' for a passenger car")
         if any(c.direction in TURNAROUNDS for c in links) or there == geometry.opposite_edge(here):
             raise CityError(
-                f"the route turns around from '{here}' into '{there}': a car cannot make it"
+                f"the route turns round from '{here}' into '{there}', where "
+                + (
+                    "the network has no turnaround open to cars"
+                    if car is not None
+                    else "only a lesson's own car may turn round"
+                )
             )
+        if not links:
+            raise CityError(f"route edge '{there}' does not follow '{here}' for a passenger car")
         if all(c.passenger for c in links):
             raise CityError(
                 f"the route turns from '{here}' into '{there}' more sharply than a car can"
             )
         raise CityError(f"the link from '{here}' into '{there}' is closed to passenger cars")
+    if turnarounds:
+        for step in plan_lanes(geometry, edges):
+            if step.link is not None and step.link.direction in TURNAROUNDS:
+                there = geometry.lane(step.link.to_lane).edge_id
+                try:
+                    turnaround_path(geometry, step.link, car)
+                except CityError as error:
+                    raise CityError(
+                        f"the route turns round from '{step.edge_id}' into '{there}', but {error}"
+                    ) from None
 
 
 def shortest_route(geometry: RoadGeometry, from_edge: str, to_edge: str) -> list[str] | None:
@@ -166,7 +185,8 @@ def plan_lanes(geometry: RoadGeometry, edges: Sequence[str]) -> tuple[LaneStep, 
     """The lanes a car takes along a drivable route, chosen from the end backwards: on each
     edge the link into the next edge that arrives on the lane needed there (so the car
     changes lanes as little as possible), right-most for straight on and right turns,
-    left-most for left turns; car lanes and links only."""
+    left-most for left turns and turnarounds; car lanes and links only (a turnaround only
+    where the route asks for one)."""
     exit_lane = geometry.start_lane(edges[-1])
     steps = [LaneStep(edges[-1], exit_lane, exit_lane, None)]
     for k in range(len(edges) - 2, -1, -1):
@@ -175,7 +195,7 @@ def plan_lanes(geometry: RoadGeometry, edges: Sequence[str]) -> tuple[LaneStep, 
             c
             for c in drivable_links(geometry, edges[k])
             if geometry.lane(c.to_lane).edge_id == edges[k + 1]
-        ]
+        ] or turnaround_links(geometry, edges[k], edges[k + 1])
         if not candidates:
             check_route(geometry, edges)  # names what is wrong
             raise CityError(f"route edge '{edges[k + 1]}' does not follow '{edges[k]}'")
@@ -190,10 +210,10 @@ def plan_lanes(geometry: RoadGeometry, edges: Sequence[str]) -> tuple[LaneStep, 
 
 def _lane_cost(geometry: RoadGeometry, link: Connection, wanted_lane: str) -> tuple[int, int]:
     """Order of preference of a link: lanes to change after it, then the side of the road
-    its lane is on (right-most first, left-most for a left turn)."""
+    its lane is on (right-most first, left-most for a left turn or a turnaround)."""
     change = abs(geometry.lane(link.to_lane).index - geometry.lane(wanted_lane).index)
     side = geometry.lane(link.from_lane).index
-    return change, -side if link.direction in ("l", "L") else side
+    return change, -side if link.direction in ("l", "L", *TURNAROUNDS) else side
 
 
 def start_lane_of_route(geometry: RoadGeometry, edges: Sequence[str]) -> str:

@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from citydrive.cars.spec import CarSpec
+from citydrive.city.drive_graph import TURNAROUNDS
 from citydrive.drivers import passing
 from citydrive.drivers.following import emergency, following_speed, path_leader
 from citydrive.drivers.junction_driving import (
@@ -26,7 +27,7 @@ from citydrive.drivers.misbehaviour import Misbehaviour
 from citydrive.drivers.passing import PassingPlan
 from citydrive.drivers.pedals import PedalWork
 from citydrive.drivers.route_path import RoutePath, RouteProgress
-from citydrive.physics.types import Controls, VehicleState
+from citydrive.physics.types import TURN_SIDES, Controls, VehicleState
 
 TIME_GAP = 2.0
 """Gap kept to the vehicle ahead [s]."""
@@ -316,10 +317,11 @@ class Autopilot:
         reach = max(INDICATE_BEFORE, 3.0 * abs(state.speed))
         upcoming: list[tuple[float, str]] = []
         for turn in self.path.turns:
-            if -5.0 <= turn.at - along <= reach and turn.direction in ("l", "L", "r", "R"):
-                upcoming.append(
-                    (turn.at - along, "left" if turn.direction in ("l", "L") else "right")
-                )
+            side = TURN_SIDES.get(turn.direction)
+            # a U-turn keeps its signal until the car is round
+            after = turn.crossing if turn.direction in TURNAROUNDS else 5.0
+            if side is not None and -after <= turn.at - along <= reach:
+                upcoming.append((turn.at - along, side))
                 break
         for change in self.path.lane_changes:
             if -25.0 <= change.start - along <= reach:

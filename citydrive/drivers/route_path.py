@@ -13,6 +13,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from citydrive.cars.spec import CarSpec
+from citydrive.city import turnaround
+from citydrive.city.drive_graph import TURNAROUNDS
+from citydrive.city.errors import CityError
 from citydrive.city.geometry import Connection, RoadGeometry
 from citydrive.city.routes import plan_lanes, via_lanes
 from citydrive.drivers.passing import passable_road
@@ -69,13 +72,16 @@ class RoutePath:
 
     Lanes and links come from `routes.plan_lanes` (car lanes only, as few lane changes as
     the turns allow); a junction is crossed on SUMO's own internal lanes of the chosen link,
-    then the whole line is eased until no curve is tighter than `turn_radius`.
+    then the whole line is eased until no curve is tighter than `turn_radius`. A turnaround
+    the route asks for is crossed on the car's own U-turn (`turnaround.turnaround_path`),
+    at `turnaround.SPEED`, and not eased.
 
     Args:
         geometry: the network.
         edges: a drivable route.
         turn_radius: the tightest curve the path may have [m] (from the car's turning
             circle, with a margin).
+        car: the car driven; needed only for a route with a turnaround.
     """
 
     def __init__(
@@ -83,11 +89,13 @@ class RoutePath:
         geometry: RoadGeometry,
         edges: list[str] | tuple[str, ...],
         turn_radius: float = TURN_RADIUS,
+        car: CarSpec | None = None,
     ):
         self.edges = tuple(edges)
         plan = plan_lanes(geometry, self.edges)
         points: list[np.ndarray] = []
         shifts: list[np.ndarray] = []
+        tightest: list[np.ndarray] = []
         limits: list[np.ndarray] = []
         places: list[str] = []
         turn_marks: list[tuple[int, int, Connection]] = []
@@ -108,25 +116,34 @@ class RoutePath:
                 start = min(int(_change_start(entry) / POINT_SPACING), len(shape) - 1)
                 change_marks.append((count + start, side))
             points.append(shape)
-            shifts.append(np.zeros(len(shape), dtype=bool))
+            shifts.append(np.full(len(shape), LANE_SHIFT))
+            tightest.append(np.full(len(shape), 1.0 / turn_radius))
             limits.append(np.full(len(shape), limit))
             places += [self.edges[index]] * len(shape)
             count += len(shape)
             if step.link is None:
                 continue
-            crossing = _crossing(geometry, step.link, shape[-1])
+            if step.link.direction in TURNAROUNDS:
+                if car is None:
+                    raise CityError("a path with a turnaround needs the car that makes it")
+                crossing = _resample(turnaround.turnaround_path(geometry, step.link, car))[1:-1]
+                shift, curve = 0.0, 1.05 / turnaround.uturn_radius(car)
+                fastest = turnaround.SPEED
+            else:
+                crossing = _crossing(geometry, step.link, shape[-1])
+                shift, curve = JUNCTION_SHIFT, 1.0 / turn_radius
+                # the higher of the two roads' limits: never SUMO's internal junction speed
+                fastest = max(limit, geometry.speed_limit(step.link.to_lane))
             turn_marks.append((count - 1, count + len(crossing), step.link))
             if len(crossing):
-                # the higher of the two roads' limits: never SUMO's internal junction speed
-                after = geometry.speed_limit(step.link.to_lane)
                 points.append(crossing)
-                shifts.append(np.ones(len(crossing), dtype=bool))
-                limits.append(np.full(len(crossing), max(limit, after)))
+                shifts.append(np.full(len(crossing), shift))
+                tightest.append(np.full(len(crossing), curve))
+                limits.append(np.full(len(crossing), fastest))
                 places += [step.link.junction_id] * len(crossing)
                 count += len(crossing)
-        in_junction = np.concatenate(shifts)
         raw = _ease_curves(
-            np.vstack(points), 1.0 / turn_radius, np.where(in_junction, JUNCTION_SHIFT, LANE_SHIFT)
+            np.vstack(points), _widen_peaks(np.concatenate(tightest)), np.concatenate(shifts)
         )
         steps = np.hypot(*np.diff(raw, axis=0).T)
         keep = np.concatenate([[True], steps > 1e-6])
@@ -277,8 +294,11 @@ def _crossing(geometry: RoadGeometry, link, start: np.ndarray) -> np.ndarray:
     return resampled[1:-1] if len(resampled) > 2 else resampled[1:1]
 
 
-def _ease_curves(points: np.ndarray, max_curvature: float, max_shift: np.ndarray) -> np.ndarray:
-    """The line with every curve tighter than `max_curvature` [1/m] eased: points there and
+def _ease_curves(
+    points: np.ndarray, max_curvature: np.ndarray, max_shift: np.ndarray
+) -> np.ndarray:
+    """The line with every curve tighter than its point's `max_curvature` [1/m] eased: points
+    there and
     a few either side are pulled towards their neighbours' mean, round after round, until
     none is too tight (the curve then starts earlier and ends later, like a driver's), but
     no point further than its `max_shift` [m] from where it was, so the car keeps to its
@@ -297,6 +317,14 @@ def _ease_curves(points: np.ndarray, max_curvature: float, max_shift: np.ndarray
         scale = np.minimum(1.0, max_shift[near] / np.maximum(shift, 1e-9))
         eased[near] = points[near] + moved * scale[:, None]
     return eased
+
+
+def _widen_peaks(tightest: np.ndarray, reach: int = 10) -> np.ndarray:
+    """Each point's allowed curvature raised to the highest within `reach` points of it
+    (a U-turn's own tight curve starts and ends on the lanes either side)."""
+    padded = np.pad(tightest, reach, mode="edge")
+    windows = np.lib.stride_tricks.sliding_window_view(padded, 2 * reach + 1)
+    return windows.max(axis=1)
 
 
 def _resample(shape: np.ndarray) -> np.ndarray:

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from citydrive.cars import load_car
+from citydrive.cars.spec import CarSpec
 from citydrive.city import City, CityError, RoadGeometry
 from citydrive.city.director import check_set_piece, check_set_piece_on_route
 from citydrive.city.set_pieces import describe_set_piece, set_piece_document
@@ -74,11 +75,12 @@ class LessonOutcome:
     """True when the lesson's time ran out before the end of the route."""
 
 
-def resolve_route(spec: LessonSpec, geometry: RoadGeometry) -> list[str]:
-    """The lesson's route edges: as given, between from/to, or drawn from the seed."""
+def resolve_route(spec: LessonSpec, geometry: RoadGeometry, car: CarSpec) -> list[str]:
+    """The lesson's route edges: as given (a turnaround only where `car` can make it),
+    between from/to, or drawn from the seed."""
     if spec.route_edges is not None:
         try:
-            geometry.check_route(list(spec.route_edges))
+            geometry.check_route(list(spec.route_edges), car)
         except CityError as error:
             raise LessonFileError(
                 spec.source or spec.network, "route.edges", f"a route a car may drive ({error})"
@@ -121,9 +123,9 @@ def run_lesson(
     car = load_car(spec.car)
     engine = make_engine(spec.engine, car, gearbox=spec.gearbox)
     geometry = RoadGeometry.load(spec.network)
-    route = resolve_route(spec, geometry)
+    route = resolve_route(spec, geometry, car)
     _check_set_pieces(spec, geometry, route)
-    path = RoutePath(geometry, route, path_turn_radius(car))
+    path = RoutePath(geometry, route, path_turn_radius(car), car)
     along_route = RouteProgress(path, car)
     if driver is None:
         driver = _lesson_driver(spec, car, path, along_route, geometry)
@@ -294,7 +296,7 @@ def _lesson_driver(
     if turn is not None:
         # The autopilot follows a route of its own that turns off the lesson's.
         detour = wrong_turn_route(geometry, path.edges, turn.at_edge)
-        own_path = RoutePath(geometry, detour, path_turn_radius(car))
+        own_path = RoutePath(geometry, detour, path_turn_radius(car), car)
         progress = RouteProgress(own_path, car)
         return Autopilot(car, own_path, automatic=automatic, misbehaviours=knobs, progress=progress)
     return Autopilot(car, path, automatic=automatic, misbehaviours=knobs, progress=along_route)

@@ -12,6 +12,16 @@ from citydrive.cars.spec import RPM_TO_RAD_PER_S
 
 Indicator = Literal["off", "left", "right", "hazard"]
 INDICATORS: tuple[Indicator, ...] = ("off", "left", "right", "hazard")
+TURN_SIDES: dict[str, Indicator] = {
+    "l": "left",
+    "L": "left",
+    "t": "left",
+    "r": "right",
+    "R": "right",
+    "T": "right",
+}
+"""SUMO link direction -> the indicator it needs (a turnaround `t` goes left in right-hand
+traffic, `T` right in left-hand traffic)."""
 
 KEEP_GEAR = -99
 """`ControlsBatch.gear_request` value meaning "keep the current gear"."""

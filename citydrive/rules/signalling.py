@@ -4,10 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
+from citydrive.physics.types import TURN_SIDES
 from citydrive.rules.base import Rule, RuleEvent
-
-TURN_SIDES = {"l": "left", "L": "left", "t": "left", "r": "right", "R": "right"}
-"""Link direction -> the indicator it needs (right-hand traffic: a U-turn goes left)."""
 
 
 class IndicatorRule(Rule):
@@ -63,7 +61,7 @@ class IndicatorRule(Rule):
                 held_time >= self.MIN_TIME - 1e-9 or held_distance >= self.MIN_DISTANCE
             )
             if not ok:
-                what = "a U-turn" if exit_.direction == "t" else f"a {needed} turn"
+                what = "a U-turn" if exit_.direction in ("t", "T") else f"a {needed} turn"
                 events.append(
                     self._fault(
                         snapshot,

@@ -86,7 +86,7 @@ def test_a_route_asking_for_a_turnaround_is_refused_naming_the_edges(grid):
         for target, direction in grid.next_edges(edge)
         if direction in TURNAROUNDS
     )
-    with pytest.raises(CityError, match=f"turns around from '{here}' into '{there}'"):
+    with pytest.raises(CityError, match=f"turns round from '{here}' into '{there}'"):
         grid.check_route([here, there])
 
 

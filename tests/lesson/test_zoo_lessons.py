@@ -51,3 +51,29 @@ def test_the_seed_draws_the_route_and_the_background_traffic(tmp_path):
         assert header["lesson"]["traffic"]["seed"] == seed
         routes[seed] = json.loads((out / "lesson.json").read_text())["route_edges"]
     assert routes[1] != routes[2], "another seed draws another route"
+
+
+def test_a_u_turn_the_lesson_asks_for_is_made_at_walking_speed_with_the_indicator(tmp_path):
+    """Round at junction B1 of the netgenerate grid: left indicator from before the line
+    until the car is round, no faster than a brisk walk, no fault, route completed."""
+    from dataclasses import replace
+
+    from citydrive.city.turnaround import SPEED
+
+    net = build_network(next(r for r in ZOO if r.name == "grid-turnarounds"), tmp_path / "net")
+    edges = ("A0A1", "A1B1", "B1A1", "A1A2", "A2A3")
+    spec = replace(spot_lesson(net, 0.0, seed=1), route_edges=edges, route_length=None)
+    out = tmp_path / "lesson"
+    outcome = run_lesson(spec, out)
+    assert outcome.completed, outcome.reason
+    violations = json.loads((out / "violations.json").read_text())["violations"]
+    assert violations == [], [(v["rule"], v["t_start"], v["message"]) for v in violations]
+    ticks = read_log(out).ticks
+    turning = [t for t in ticks if (t["lane"] or "").startswith(":B1_")]
+    assert len(turning) > 50, "several seconds round the junction"
+    assert all(t["indicator"] == "left" for t in turning)
+    sweeping = [t["speed"] for t in turning if abs(t["steer"]) > 0.5]
+    assert len(sweeping) > 30 and max(sweeping) < SPEED + 0.5, "round at near full lock"
+    before = [t for t in ticks if t["lane"] == "A1B1_0" and t["lane_pos"] > 100.0]
+    assert before and before[-1]["indicator"] == "left"
+    assert any(t["lane"] == "B1A1_0" for t in ticks), "back along the street it came by"

@@ -82,12 +82,14 @@ def test_brakes_hold_a_standing_car(engine, state, control):
 @given(states, controls, st.sampled_from(CARS))
 def test_no_energy_gain_without_drive(state, control, car):
     """With the engine disconnected (neutral), nothing makes the car faster: the longitudinal
-    speed never grows, and above the kinematic range neither does the kinetic energy."""
+    speed grows by no more than the yaw turns sideways speed into it (r v_y, in the car's
+    frame), and above the kinematic range the kinetic energy never grows."""
     engine = PhysicsEngine(car)
     free = VehicleState(**{**state.__dict__, "gear": 0})
     control = Controls(**{**control.__dict__, "gear_request": None})
     new = engine.step(free, control, DT)
-    assert abs(new.speed) <= abs(free.speed) + 1e-9
+    turned_in = DT * max(free.yaw_rate * free.lateral_speed, 0.0)
+    assert abs(new.speed) <= abs(free.speed) + turned_in + 1e-9
     if free.speed >= DYNAMIC_ABOVE and new.speed >= DYNAMIC_ABOVE:
         before = free.speed**2 + free.lateral_speed**2
         after = new.speed**2 + new.lateral_speed**2
