@@ -14,9 +14,11 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 from citydrive.city._libsumo import libsumo as ls
+from citydrive.city.drive_graph import TURNAROUNDS
 from citydrive.city.geometry import Connection, RoadGeometry
 from citydrive.city.junction_links import JunctionLinks
 from citydrive.city.snapshot import JunctionFoe, NearbyVehicle
+from citydrive.city.turnaround import LOOK_RANGE
 
 FOE_LOOKAHEAD = 50.0
 """Foes are read while the ego is this close to a stop line, or inside a junction [m]."""
@@ -54,11 +56,13 @@ class JunctionFoeReader:
         if ego_index is None:
             return ()
         cx, cy = self.geometry.junction_position(junction_id)
+        # a car turning round at walking speed needs the way clear for longer
+        reach = LOOK_RANGE if ego_link.direction in TURNAROUNDS else FOE_RADIUS
         foes = []
         for vehicle in nearby:
-            if (vehicle.x - cx) ** 2 + (vehicle.y - cy) ** 2 > FOE_RADIUS * FOE_RADIUS:
+            if (vehicle.x - cx) ** 2 + (vehicle.y - cy) ** 2 > reach * reach:
                 continue
-            found = self._foe_link(vehicle.id, junction_id)
+            found = self._foe_link(vehicle.id, junction_id, reach)
             if found is None:
                 continue
             link, distance = found
@@ -79,11 +83,13 @@ class JunctionFoeReader:
             )
         return tuple(sorted(foes, key=lambda f: f.vehicle_id))
 
-    def _foe_link(self, vehicle_id: str, junction_id: str) -> tuple[Connection, float] | None:
+    def _foe_link(
+        self, vehicle_id: str, junction_id: str, walk: float = FOE_WALK
+    ) -> tuple[Connection, float] | None:
         """The link a vehicle takes across the junction, and its distance to the junction
         [m] (negative inside it), or None if it is not about to cross it. A vehicle some
         short roads away (round a roundabout, through a cluster of small junctions) is
-        followed along its next links up to `FOE_WALK`."""
+        followed along its next links up to `walk` [m]."""
         lane_id = ls.vehicle.getLaneID(vehicle_id)
         if not lane_id:
             return None
@@ -102,7 +108,7 @@ class JunctionFoeReader:
         else:
             distance = lane.length - position
         for to_lane, *_, via, _state, _direction, via_length in ls.vehicle.getNextLinks(vehicle_id):
-            if distance > FOE_WALK:
+            if distance > walk:
                 return None
             if geometry.lane(lane_id).junction_id == junction_id:
                 for link in geometry.connections(lane_id):

@@ -37,6 +37,10 @@ FIT_MARGIN = 0.25
 """The car's footprint may reach this far beyond the drivable area on a U-turn path, half
 the examiner's off-road margin [m]."""
 
+LOOK_RANGE = 250.0
+"""On a route with a U-turn the car sees other vehicles this far off [m]: one at 50 km/h
+covers it in the 15-20 s a U-turn at walking speed takes from the line."""
+
 SAMPLE_SPACING = 0.5
 """Distance between the poses whose footprint is checked [m]."""
 

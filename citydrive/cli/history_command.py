@@ -50,11 +50,11 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(history.to_dict(), indent=2))
         return 0
     print(f"{history.candidate}: {len(history.lessons)} lesson(s)")
-    print(f"{'date':<26} {'lesson':<36} {'verdict':<11} {'distance':>9} {'faults':>6}")
+    print(f"{'date':<26} {'lesson':<36} {'verdict':<25} {'distance':>9} {'faults':>6}")
     for e in history.lessons:
-        verdict = ("passed" if e.passed else "failed") + ("" if e.complete else "*")
+        verdict = e.verdict_title + ("" if e.complete else "*")
         print(
-            f"{e.date:<26} {e.name[:36]:<36} {verdict:<11} "
+            f"{e.date:<26} {e.name[:36]:<36} {verdict:<25} "
             f"{formatting.km(e.distance_m):>9} {e.faults:>6}"
         )
     for t in history.trends:

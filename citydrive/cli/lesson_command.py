@@ -15,6 +15,7 @@ from citydrive.lesson.engines import ENGINE_NAMES
 from citydrive.lesson.loop import LessonOutcome, run_lesson
 from citydrive.lesson.spec import MISBEHAVIOURS, LessonSpec, load_lesson, spot_lesson
 from citydrive.report import ReportListener, default_db_path
+from citydrive.rules import verdict_title
 
 
 def register(commands) -> None:
@@ -123,10 +124,7 @@ def run_lesson_command(args: argparse.Namespace) -> int:
         f"{outcome.reason}"
     )
     verdict = json.loads((outcome.out_dir / "violations.json").read_text())["verdict"]
-    print(
-        f"verdict ({spec.profile}): {'passed' if verdict['passed'] else 'failed'}, "
-        f"{verdict['reason']}"
-    )
+    print(f"verdict ({spec.profile}): {verdict_title(verdict)}, {verdict['reason']}")
     print(f"log, lesson, summary, violations and report in {outcome.out_dir}")
     return 0 if outcome.completed or outcome.timed_out else 1
 

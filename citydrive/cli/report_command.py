@@ -10,6 +10,7 @@ from pathlib import Path
 
 from citydrive.report import build_report
 from citydrive.report.history_db import HistoryError
+from citydrive.rules import verdict_title
 from citydrive.rules.profile import profile_names
 
 
@@ -43,10 +44,7 @@ def run(args: argparse.Namespace) -> int:
     verdict = document["verdict"]
     state = "" if report.complete else " (INCOMPLETE: the log has no end)"
     print(f"lesson '{document['lesson']['name']}' of {document['candidate']}{state}")
-    print(
-        f"verdict ({document['profile']['name']}): "
-        f"{'passed' if verdict['passed'] else 'failed'}, {verdict['reason']}"
-    )
+    print(f"verdict ({document['profile']['name']}): {verdict_title(verdict)}, {verdict['reason']}")
     score = document["score"]["driving_score"]
     if score is not None:
         print(f"driving score {100 * score:.0f} / 100")

@@ -86,6 +86,7 @@ def crossing_is_clear(
     others: Iterable[Any],
     lead_time: float = 0.0,
     standing_reach: float = STANDING_REACH,
+    top_speed: float = OTHER_TOP_SPEED,
 ) -> bool:
     """True when no vehicle of `others` would reach the car's path before the car, starting
     `lead_time` [s] from now, has crossed it with `SAFETY_MARGIN` to spare.
@@ -99,6 +100,7 @@ def crossing_is_clear(
         others: nearby vehicles (`NearbyVehicle`: x, y, heading, speed, length).
         lead_time: time before the car moves on over its line [s].
         standing_reach: standing vehicles count this close to the conflict point [m].
+        top_speed: the fastest the car crosses [m/s] (walking speed on a U-turn).
     """
     first = int(np.searchsorted(path.distance, front_along))
     last = int(np.searchsorted(path.distance, front_along + SEARCH_AHEAD)) + 1
@@ -117,7 +119,7 @@ def crossing_is_clear(
             ego_to_conflict + car_length + CLEARING_MARGIN,
             speed,
             CAR_ACCELERATION,
-            OTHER_TOP_SPEED,
+            top_speed,
         )
         arrives = time_to_cover(
             max(other_to_conflict, 0.0), other.speed, OTHER_ACCELERATION, OTHER_TOP_SPEED

@@ -9,13 +9,18 @@ from __future__ import annotations
 import math
 from typing import Any
 
+import numpy as np
+
 from citydrive.cars.spec import CarSpec
+from citydrive.city import turnaround
+from citydrive.city.drive_graph import TURNAROUNDS
 from citydrive.drivers.gap_acceptance import (
     CAR_ACCELERATION,
     CLEARING_MARGIN,
     OTHER_ACCELERATION,
     OTHER_TOP_SPEED,
     SAFETY_MARGIN,
+    SAME_WAY,
     STANDING_REACH,
     STANDING_SPEED,
     crossing_is_clear,
@@ -57,6 +62,8 @@ JUNCTION_HORIZON = 60.0
 STOP_LINE_PASSED = 1.0
 """Past its stop line by this much a junction no longer slows the car [m]."""
 STOP_STATES = ("r", "u")
+PRIORITY_STATES = ("M", "G", "O")
+"""Link states with the right of way."""
 YIELD_STATES = ("m", "=", "g", "o")
 STOP_SIGN_STATES = ("s", "w")
 
@@ -102,6 +109,8 @@ class JunctionDriving:
             state = link_state(turn, snapshot)
             if state is None:
                 continue
+            if turn.direction in TURNAROUNDS and state in PRIORITY_STATES:
+                state = "m"  # a car turning round gives way to everyone
             target = min(
                 target, self._stop_line_speed(t, v, snapshot, active, index, distance, state)
             )
@@ -197,6 +206,8 @@ class JunctionDriving:
         standing vehicles count within `standing_reach` [m]."""
         ego = snapshot.ego
         speed = max(ego.speed, 0.0)
+        turning_round = self.path.turns[index].direction in TURNAROUNDS
+        top = turnaround.SPEED if turning_round else OTHER_TOP_SPEED
         if not crossing_is_clear(
             self.path,
             self.progress.front_along,
@@ -206,12 +217,66 @@ class JunctionDriving:
             snapshot.nearby,
             0.0,
             standing_reach,
+            top,
         ):
             return False
-        return self._foes_clear(snapshot, index, to_line, speed, standing_reach)
+        if turning_round and not self._junction_clear(snapshot, index, to_line, standing_reach):
+            return False
+        return self._foes_clear(snapshot, index, to_line, speed, standing_reach, top)
+
+    def _junction_clear(
+        self, snapshot: Any, index: int, to_line: float, standing_reach: float
+    ) -> bool:
+        """For a U-turn, which sweeps across the whole junction at walking speed: no vehicle
+        in the junction, and none heading for it that would get there before the car is
+        round, with `SAFETY_MARGIN` to spare; vehicles behind the car, on its way, wait for
+        it and do not count. Standing vehicles count only in the junction, and only while
+        `standing_reach` [m] is above 0 (the car's patience has not run out)."""
+        turn = self.path.turns[index]
+        inside = (self.path.distance >= turn.at) & (self.path.distance <= turn.at + turn.crossing)
+        sweep = self.path.points[inside]
+        if not len(sweep):
+            return True
+        centre = sweep.mean(axis=0)
+        radius = float(np.max(np.hypot(*(sweep - centre).T))) + 0.5 * self.car.length
+        ego = snapshot.ego
+        clear_after = time_to_cover(
+            max(to_line, 0.0) + turn.crossing + self.car.length + CLEARING_MARGIN,
+            max(ego.speed, 0.0),
+            CAR_ACCELERATION,
+            turnaround.SPEED,
+        )
+        ahead = np.array([math.cos(ego.heading), math.sin(ego.heading)])
+        for other in snapshot.nearby:
+            offset = centre - (other.x, other.y)
+            gap = float(np.hypot(*offset)) - radius
+            behind = float(np.dot((other.x - ego.x, other.y - ego.y), ahead)) < 0.0
+            same_way = math.cos(other.heading - ego.heading) > math.cos(SAME_WAY)
+            if behind and same_way:
+                continue  # following the car: it waits
+            if other.speed < STANDING_SPEED:
+                if gap <= 0.0 and standing_reach > 0.0:
+                    return False  # standing in the junction (until patience runs out)
+                continue
+            heading = (math.cos(other.heading), math.sin(other.heading))
+            towards = float(np.dot(heading, offset)) > 0.0
+            if gap <= 0.0:
+                return False  # moving in the junction
+            if not towards:
+                continue
+            arrives = time_to_cover(gap, other.speed, OTHER_ACCELERATION, OTHER_TOP_SPEED)
+            if arrives < clear_after + SAFETY_MARGIN:
+                return False
+        return True
 
     def _foes_clear(
-        self, snapshot: Any, index: int, to_line: float, speed: float, standing_reach: float
+        self,
+        snapshot: Any,
+        index: int,
+        to_line: float,
+        speed: float,
+        standing_reach: float,
+        top: float,
     ) -> bool:
         """No junction foe with priority reaches its line before the car has crossed the
         whole junction, with `SAFETY_MARGIN` to spare."""
@@ -225,7 +290,7 @@ class JunctionDriving:
             max(to_line, 0.0) + turn.crossing + self.car.length + CLEARING_MARGIN,
             speed,
             CAR_ACCELERATION,
-            OTHER_TOP_SPEED,
+            top,
         )
         for foe in foes:
             if not foe.ego_yields:

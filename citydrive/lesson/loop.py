@@ -13,8 +13,10 @@ import numpy as np
 
 from citydrive.cars import load_car
 from citydrive.cars.spec import CarSpec
-from citydrive.city import City, CityError, RoadGeometry
+from citydrive.city import City, CityError, RoadGeometry, turnaround
 from citydrive.city.director import check_set_piece, check_set_piece_on_route
+from citydrive.city.drive_graph import TURNAROUNDS
+from citydrive.city.ego import CONTEXT_RANGE
 from citydrive.city.set_pieces import describe_set_piece, set_piece_document
 from citydrive.drivers.autopilot import Autopilot
 from citydrive.drivers.base import ControlSource
@@ -92,6 +94,13 @@ def resolve_route(spec: LessonSpec, geometry: RoadGeometry, car: CarSpec) -> lis
     if route is None:
         raise CityError(f"no route from '{spec.route_from}' to '{spec.route_to}' in {spec.network}")
     return route
+
+
+def _context_range(path: RoutePath) -> float:
+    """How far off the car sees other vehicles [m]: farther on a route with a U-turn."""
+    if any(turn.direction in TURNAROUNDS for turn in path.turns):
+        return max(CONTEXT_RANGE, turnaround.LOOK_RANGE)
+    return CONTEXT_RANGE
 
 
 def run_lesson(
@@ -172,6 +181,7 @@ def run_lesson(
             geometry=geometry,
             traffic_seed=spec.traffic_seed,
             set_pieces=spec.set_pieces,
+            context_range=_context_range(path),
         )
         with city:
             state = engine.initial_state(*city.start_pose())
@@ -249,7 +259,7 @@ def run_lesson(
             end["city_notes"] = list(city_notes)
         log.end(end)
         violations = book.finish(snapshot)
-        verdict = judge(violations, profile)
+        verdict = judge(violations, profile, completed=completed)
         write_json(
             out_dir / "violations.json",
             {

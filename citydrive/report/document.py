@@ -86,7 +86,6 @@ def build_document(
     lesson = source.lesson
     violations, origin = lesson_violations(source)
     scored = score_violations(violations, profile)
-    verdict = verdict_of(scored, profile)
     route = list(lesson.get("route_edges") or header.get("route_edges") or [])
     planned = lesson.get("duration_s")
 
@@ -107,6 +106,7 @@ def build_document(
         share = (reached - start) / (route_length - start) if route_length > start else 1.0
         route_completion = 1.0 if completed and planned is None else max(share, 0.0)
     completion = 1.0 if completed else route_completion
+    verdict = verdict_of(scored, profile, completed)
     distance = summary.get("distance_m", round(trace.total_distance, 2))
     network = str(lesson.get("network", ""))
 
@@ -156,7 +156,7 @@ def build_document(
             "lesson_profile": lesson_profile_name(source),
         },
         "verdict": verdict.to_dict(),
-        "score": driving_score(scored, completion),
+        "score": driving_score(scored, completion, verdict.assessed),
         "categories": category_grid(scored, profile),
         "violations": [_violation(n, s, source, trace) for n, s in enumerate(scored, start=1)],
         "advice": advice(scored, categories(profile)),

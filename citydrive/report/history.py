@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from citydrive.report.history_db import open_history
+from citydrive.rules import NOT_ASSESSED
 
 FAULTS = ("minor", "serious", "dangerous")
 """Severities counted as faults."""
@@ -33,10 +34,21 @@ class LessonEntry:
     duration_s: float
     """[s]"""
     complete: bool
+    """The log has its end line."""
+    assessed: bool
+    """The route was driven to its end; a lesson not assessed is listed but left out of the
+    trends."""
     driving_score: float | None
     faults: int
     by_category: dict[str, int]
     """Faults per category."""
+
+    @property
+    def verdict_title(self) -> str:
+        """'passed', 'failed' or 'incomplete, not assessed'."""
+        if not self.assessed:
+            return NOT_ASSESSED
+        return "passed" if self.passed else "failed"
 
     @property
     def date(self) -> str:
@@ -113,7 +125,8 @@ def candidate_lessons(db_path: str | Path, candidate: str) -> list[LessonEntry]:
     try:
         rows = connection.execute(
             "SELECT l.id, l.started_at, l.recorded_at, l.name, l.profile, l.passed, "
-            "l.verdict_reason, l.distance_m, l.duration_s, l.complete, l.driving_score "
+            "l.verdict_reason, l.distance_m, l.duration_s, l.complete, l.driving_score, "
+            "l.assessed "
             "FROM lessons l JOIN candidates c ON c.id = l.candidate_id WHERE c.name = ? "
             "ORDER BY COALESCE(l.started_at, l.recorded_at), l.recorded_at, l.id",
             (candidate,),
@@ -142,6 +155,7 @@ def candidate_lessons(db_path: str | Path, candidate: str) -> list[LessonEntry]:
             duration_s=row[8],
             complete=bool(row[9]),
             driving_score=row[10],
+            assessed=bool(row[11]),
             faults=sum(counts.get(row[0], {}).values()),
             by_category=dict(sorted(counts.get(row[0], {}).items())),
         )
@@ -186,4 +200,5 @@ def candidate_history(db_path: str | Path, candidate: str) -> CandidateHistory:
         for category, count in lesson.by_category.items():
             totals[category] = totals.get(category, 0) + count
     order = sorted(totals, key=lambda c: (-totals[c], c))
-    return CandidateHistory(candidate, lessons, order, trends(lessons, order))
+    assessed = [lesson for lesson in lessons if lesson.assessed]
+    return CandidateHistory(candidate, lessons, order, trends(assessed, order))

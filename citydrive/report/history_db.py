@@ -19,7 +19,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any, TypeVar
 
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
 """The layout this code writes (`PRAGMA user_version`)."""
 BUSY_TIMEOUT = 30.0
 """How long one statement waits for another process's lock [s]."""
@@ -101,7 +101,29 @@ def _v2(connection: sqlite3.Connection) -> None:
             )
 
 
-MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {1: _v1, 2: _v2}
+def was_assessed(document: dict[str, Any]) -> bool:
+    """Whether a stored report's lesson was assessed: its verdict says so (reports of schema
+    2 on), else it reached its goal and the whole route (older reports counted a lesson
+    whose time ran out as completed)."""
+    verdict = document.get("verdict") or {}
+    if "assessed" in verdict:
+        return bool(verdict["assessed"])
+    share = document.get("route_completion")
+    return bool(document.get("completed")) and (share is None or share >= 0.999)
+
+
+def _v3(connection: sqlite3.Connection) -> None:
+    """v3: `lessons.assessed`; a lesson that did not reach its route's end is not assessed,
+    so it is not passed and has no driving score."""
+    connection.execute("ALTER TABLE lessons ADD COLUMN assessed INTEGER NOT NULL DEFAULT 0")
+    rows = connection.execute("SELECT id, report_json FROM lessons").fetchall()
+    for lesson_id, text in rows:
+        if was_assessed(json.loads(text)):
+            connection.execute("UPDATE lessons SET assessed = 1 WHERE id = ?", (lesson_id,))
+    connection.execute("UPDATE lessons SET passed = 0, driving_score = NULL WHERE assessed = 0")
+
+
+MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {1: _v1, 2: _v2, 3: _v3}
 """Version -> the step that brings the previous version to it."""
 
 
@@ -217,7 +239,7 @@ def _store(connection: sqlite3.Connection, document: dict[str, Any]) -> bool:
     connection.execute(
         "INSERT OR REPLACE INTO lessons (id, candidate_id, name, started_at, recorded_at, "
         "profile, passed, verdict_reason, duration_s, distance_m, complete, report_json, "
-        "driving_score) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+        "driving_score, assessed) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
         (
             lesson_id,
             candidate_id,
@@ -232,6 +254,7 @@ def _store(connection: sqlite3.Connection, document: dict[str, Any]) -> bool:
             int(document["complete"]),
             json.dumps(document, separators=(",", ":")),
             document["score"]["driving_score"],
+            int(was_assessed(document)),
         ),
     )
     connection.executemany(

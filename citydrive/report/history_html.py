@@ -57,7 +57,7 @@ def render_history(history: CandidateHistory) -> str:
             escape(e.date),
             escape(e.name),
             escape(e.profile),
-            ("passed" if e.passed else "not passed") + ("" if e.complete else " (incomplete)"),
+            e.verdict_title + ("" if e.complete else " (log cut short)"),
             formatting.km(e.distance_m),
             str(e.faults),
             "-" if e.driving_score is None else f"{100 * e.driving_score:.0f}",

@@ -22,6 +22,7 @@ td.num { text-align: right; }
 .verdict { padding: 0.7em 1em; border-radius: 6px; font-size: 1.2em; margin: 0.6em 0; }
 .pass { background: #dff3df; border: 2px solid #3c9a3c; }
 .fail { background: #fbe0dc; border: 2px solid #c0392b; }
+.unassessed { background: #ececec; border: 2px solid #7a7a7a; }
 .incomplete { background: #fff3cd; border: 2px solid #d4a017; padding: 0.5em 1em;
               border-radius: 6px; }
 .sev-advice { color: #2f6fb0; } .sev-minor { color: #a86a00; }

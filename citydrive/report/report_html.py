@@ -12,6 +12,7 @@ from citydrive.city.set_pieces import SetPieceError, describe_set_piece, parse_s
 from citydrive.report import formatting
 from citydrive.report.html_page import image, page, table
 from citydrive.report.scoring import FAULT_SEVERITIES
+from citydrive.rules import NOT_ASSESSED
 from citydrive.rules.profile import MARKS
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -80,6 +81,13 @@ def _verdict(document: dict[str, Any]) -> str:
             '<div class="incomplete"><b>The lesson did not reach its end:</b> '
             f"{escape(document['end_reason'])}.</div>"
         )
+    if not verdict.get("assessed", True):
+        parts.append(
+            f'<div class="verdict unassessed"><b>{NOT_ASSESSED.capitalize()}</b> under the '
+            f"{escape(document['profile']['title'])}: {escape(verdict['reason'])}. A lesson "
+            "is assessed only when its route is driven to the end.</div>"
+        )
+        return "\n".join(parts)
     parts.append(
         f'<div class="verdict {"pass" if passed else "fail"}"><b>'
         f"{'Passed' if passed else 'Not passed'}</b> under the "

@@ -10,7 +10,7 @@ import re
 from typing import Any
 
 SCHEMA_ID = "citydrive-lesson-report"
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 """Version of the `report.json` layout."""
 
 _NUMBER = {"type": "number"}
@@ -111,7 +111,9 @@ REPORT_SCHEMA: dict[str, Any] = {
                     "lesson_profile": _OPT_STRING,
                 }
             ),
-            "verdict": _object({"passed": _BOOL, "reason": _STRING, "counts": _COUNTS}),
+            "verdict": _object(
+                {"assessed": _BOOL, "passed": _BOOL, "reason": _STRING, "counts": _COUNTS}
+            ),
             "score": _object(
                 {
                     "driving_score": _OPT_NUMBER,

@@ -80,9 +80,10 @@ def score_violations(violations: Iterable[Violation], profile: Profile) -> list[
     return scored
 
 
-def verdict_of(scored: Sequence[Scored], profile: Profile) -> Verdict:
-    """The verdict of the faults under `profile` (`rules.judge`)."""
-    return judge([s.violation for s in scored], profile)
+def verdict_of(scored: Sequence[Scored], profile: Profile, completed: bool) -> Verdict:
+    """The verdict of the faults under `profile` (`rules.judge`): not assessed unless the
+    lesson was `completed`."""
+    return judge([s.violation for s in scored], profile, completed=completed)
 
 
 def categories(profile: Profile) -> list[str]:
@@ -126,15 +127,19 @@ def severity_counts(scored: Sequence[Scored]) -> dict[str, int]:
     return counts
 
 
-def driving_score(scored: Sequence[Scored], completion: float | None) -> dict[str, Any]:
-    """The CARLA-style score: completion [0, 1] x the product of the penalties.
+def driving_score(
+    scored: Sequence[Scored], completion: float | None, assessed: bool
+) -> dict[str, Any]:
+    """The CARLA-style score: completion [0, 1] x the product of the penalties, given only
+    to an assessed lesson (one that reached its route's end).
 
-    `completion` is None when it cannot be known (no route geometry); the score is then None.
+    `completion` is None when it cannot be known (no route geometry); the score is then None,
+    as it is for a lesson not `assessed`.
     """
     penalty = 1.0
     for s in scored:
         penalty *= s.penalty
-    score = None if completion is None else round(completion * penalty, 4)
+    score = round(completion * penalty, 4) if assessed and completion is not None else None
     return {
         "driving_score": score,
         "completion": None if completion is None else round(completion, 4),

@@ -3,10 +3,11 @@
 from citydrive.rules.base import LessonFacts
 from citydrive.rules.book import RuleBook, Warning
 from citydrive.rules.profile import Profile, load_profile
-from citydrive.rules.verdict import Verdict, judge
+from citydrive.rules.verdict import NOT_ASSESSED, Verdict, judge, verdict_title
 from citydrive.rules.violation import Violation
 
 __all__ = [
+    "NOT_ASSESSED",
     "LessonFacts",
     "Profile",
     "RuleBook",
@@ -15,4 +16,5 @@ __all__ = [
     "Warning",
     "judge",
     "load_profile",
+    "verdict_title",
 ]

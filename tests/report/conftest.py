@@ -17,7 +17,7 @@ def lesson_run(tmp_path_factory) -> Path:
     """The lesson directory of one run (do not modify: copy it with `lesson_copy`)."""
     out = tmp_path_factory.mktemp("lesson") / "run"
     outcome = run_lesson(misbehaving_spec(), out)
-    assert outcome.timed_out, outcome.reason
+    assert outcome.completed, outcome.reason
     return out
 
 

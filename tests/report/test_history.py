@@ -168,7 +168,7 @@ def test_a_version_1_database_is_migrated(lesson_copy, tmp_path):
     connection.close()
     opened = open_history(db)
     try:
-        assert opened.execute("PRAGMA user_version").fetchone()[0] == 2
+        assert opened.execute("PRAGMA user_version").fetchone()[0] == SCHEMA_VERSION
         score = opened.execute("SELECT driving_score FROM lessons").fetchone()[0]
         marks = [row[0] for row in opened.execute("SELECT mark FROM violations ORDER BY number")]
     finally:

@@ -40,16 +40,14 @@ def test_report_has_exactly_the_scripted_faults(lesson_copy):
     assert speeding["edge"] == "J1_J2" and speeding["category"] == "use of speed"
     assert indicator["category"] == "signals" and indicator["context"]["junction"] == "J2"
     assert document["candidate"] == "unknown"
-    assert document["complete"] and document["completed"] is False  # time up first
+    assert document["complete"] and document["completed"] is True
     assert document["verdict"] == _violations_file(lesson_copy)["verdict"]
+    assert document["verdict"]["assessed"] is True
     assert document["verdict"]["passed"] is False
     assert document["score"]["counts"]["dangerous"] == 1
     assert document["score"]["counts"]["minor"] == 1
-    # a lesson whose time ran out scores only the share of the route it drove
-    assert document["score"]["driving_score"] == pytest.approx(
-        0.60 * 0.95 * document["route_completion"], abs=1e-3
-    )
-    assert 0.3 < document["route_completion"] < 1.0
+    assert document["score"]["driving_score"] == pytest.approx(0.60 * 0.95, abs=1e-3)
+    assert document["route_completion"] == 1.0
     grid = {row["category"]: row["faults"] for row in document["categories"]}
     assert grid["use of speed"] == 1 and grid["signals"] == 1 and sum(grid.values()) == 2
     assert {"control", "junctions", "awareness and planning"} <= set(grid)

@@ -38,10 +38,12 @@ def test_killed_lesson_is_reported_incomplete(lesson_copy):
     assert document["duration_s"] == 85.0
     assert document["started_at"] is None
     assert [v["rule"] for v in document["violations"]] == ["speeding"]
-    assert document["verdict"]["passed"] is False
+    assert document["verdict"]["passed"] is False and document["verdict"]["assessed"] is False
+    assert document["score"]["driving_score"] is None
     assert 0.0 < document["score"]["completion"] < 1.0
     assert document["score"]["completion"] == document["route_completion"]
     html = report.html_path.read_text()
+    assert "Incomplete, not assessed" in html and "driving score" not in html
     assert "Incomplete lesson" in html and '<tr id="fault-1" data-rule="speeding">' in html
     assert [(m.x, m.y) for m in report.markers] == [(v["x"], v["y"]) for v in report.violations]
 

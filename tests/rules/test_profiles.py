@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from citydrive.rules import judge, load_profile
+from citydrive.rules import judge, load_profile, verdict_title
 from citydrive.rules.profile import ProfileFileError, profile_names
 from citydrive.rules.registry import RULE_CLASSES
 from citydrive.rules.violation import Violation
@@ -25,21 +25,23 @@ def test_shipped_profiles_cover_every_rule():
 
 def test_uk_pass_with_15_driving_faults_and_none_serious():
     uk = load_profile("uk")
-    assert judge(faults("indicator", "minor", 15), uk).passed
-    assert not judge(faults("indicator", "minor", 16), uk).passed
-    assert not judge(faults("red_light", "serious", 1), uk).passed
-    verdict = judge(faults("collision", "dangerous", 1) + faults("indicator", "minor", 2), uk)
+    assert judge(faults("indicator", "minor", 15), uk, completed=True).passed
+    assert not judge(faults("indicator", "minor", 16), uk, completed=True).passed
+    assert not judge(faults("red_light", "serious", 1), uk, completed=True).passed
+    verdict = judge(
+        faults("collision", "dangerous", 1) + faults("indicator", "minor", 2), uk, completed=True
+    )
     assert not verdict.passed and "dangerous" in verdict.reason
-    assert judge(faults("off_route", "advice", 3), uk).passed
+    assert judge(faults("off_route", "advice", 3), uk, completed=True).passed
 
 
 def test_tr_marks_end_the_exam_at_1_2_5():
     tr = load_profile("tr")
-    assert not judge(faults("red_light", "serious", 1), tr).passed  # red
-    assert judge(faults("indicator", "minor", 1), tr).passed  # one yellow
-    assert not judge(faults("indicator", "minor", 2), tr).passed
-    assert judge(faults("stall", "minor", 4), tr).passed  # blue
-    verdict = judge(faults("stall", "minor", 5), tr)
+    assert not judge(faults("red_light", "serious", 1), tr, completed=True).passed  # red
+    assert judge(faults("indicator", "minor", 1), tr, completed=True).passed  # one yellow
+    assert not judge(faults("indicator", "minor", 2), tr, completed=True).passed
+    assert judge(faults("stall", "minor", 4), tr, completed=True).passed  # blue
+    verdict = judge(faults("stall", "minor", 5), tr, completed=True)
     assert not verdict.passed and verdict.counts["blue"] == 5
 
 
@@ -72,3 +74,19 @@ def _profile_path(name: str) -> str:
     from importlib import resources
 
     return str(resources.files("citydrive.rules") / "profiles" / f"{name}.yaml")
+
+
+def test_a_lesson_that_did_not_reach_its_end_is_not_assessed_and_never_passed():
+    for name in ("uk", "tr"):
+        profile = load_profile(name)
+        clean = judge([], profile, completed=False)
+        assert not clean.assessed and not clean.passed
+        assert clean.to_dict()["assessed"] is False
+        assert verdict_title(clean.to_dict()) == "incomplete, not assessed"
+        faulty = judge(faults("red_light", "serious", 1), profile, completed=False)
+        assert not faulty.passed and "did not reach the end of its route" in faulty.reason
+        assert (
+            faulty.counts
+            == judge(faults("red_light", "serious", 1), profile, completed=True).counts
+        )
+        assert verdict_title(judge([], profile, completed=True).to_dict()) == "passed"
