@@ -67,6 +67,7 @@ def run_task(task: dict) -> dict:
         row["violations"] = [(v["rule"], v["t_start"], v["edge"]) for v in report["violations"]]
         row["counts"] = dict(Counter(v["rule"] for v in report["violations"]))
         row["reason"] = outcome.reason
+        row["shown_as_recorded"] = shown_as_recorded(Path(task["out"]), report["violations"])
     except Exception as error:
         where = traceback.extract_tb(error.__traceback__)[-1]
         row["error"] = (
@@ -77,6 +78,30 @@ def run_task(task: dict) -> dict:
     return row
 
 
+def shown_as_recorded(out: Path, violations: list[dict]) -> list[bool]:
+    """Per violation: True if the last live warning of its rule while it was open (up to
+    a second after it was decided) had the severity recorded."""
+    from citydrive.lesson.log import read_log
+
+    shown = [
+        (tick["t"], event["rule"], event["severity"])
+        for tick in read_log(out).ticks
+        for event in tick["events"]
+        if event["type"] == "warning"
+    ]
+    same = []
+    for v in violations:
+        last = [
+            s for t, rule, s in shown if rule == v["rule"] and v["t_start"] <= t <= v["t_end"] + 1.0
+        ]
+        same.append(bool(last) and last[-1] == v["severity"])
+    return same
+
+
+SHOWN: list[bool] = []
+"""Every fault of the runs: was it shown live with the severity recorded?"""
+
+
 def run_all(tasks: list[dict], workers: int, what: str = "lessons") -> list[dict]:
     """Every task's row, in order, `workers` lessons at a time, one process each."""
     if not tasks:
@@ -84,7 +109,10 @@ def run_all(tasks: list[dict], workers: int, what: str = "lessons") -> list[dict
     print(f"  {len(tasks)} {what}", file=sys.stderr, flush=True)
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1) as pool:
-        return list(pool.map(run_task, tasks))
+        rows = list(pool.map(run_task, tasks))
+    for row in rows:
+        SHOWN.extend(row.get("shown_as_recorded", []))
+    return rows
 
 
 def cells(counts: dict) -> str:
@@ -285,6 +313,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.zoo:
         print()
         zoo_table(Zoo(names, args.seed, workers, args.out))
+    print(f"\nshown live with the severity recorded: {sum(SHOWN)} of {len(SHOWN)} faults")
     print(f"\n{time.perf_counter() - started:.0f} s with {workers} workers", file=sys.stderr)
     return 0
 

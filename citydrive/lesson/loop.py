@@ -75,6 +75,8 @@ class LessonOutcome:
     times: RoomTimes
     timed_out: bool = False
     """True when the lesson's time ran out before the end of the route."""
+    open_at_end: tuple = ()
+    """Violations still open when the lesson ended, decided then (`rules.Violation`)."""
 
 
 def resolve_route(spec: LessonSpec, geometry: RoadGeometry, car: CarSpec) -> list[str]:
@@ -134,6 +136,7 @@ def run_lesson(
     geometry = RoadGeometry.load(spec.network)
     route = resolve_route(spec, geometry, car)
     _check_set_pieces(spec, geometry, route)
+    _check_knobs(spec, geometry, route)
     path = RoutePath(geometry, route, path_turn_radius(car), car)
     along_route = RouteProgress(path, car)
     if driver is None:
@@ -170,6 +173,7 @@ def run_lesson(
     between = _between_ticks(listeners)
     t, reason, completed = 0.0, "", False
     city_notes: tuple[str, ...] = ()
+    open_at_end: tuple = ()
     state = snapshot = None
     try:
         city = City(
@@ -258,7 +262,9 @@ def run_lesson(
         if city_notes:
             end["city_notes"] = list(city_notes)
         log.end(end)
+        already = {id(v) for v in book.violations}
         violations = book.finish(snapshot)
+        open_at_end = tuple(v for v in violations if id(v) not in already)
         verdict = judge(violations, profile, completed=completed)
         write_json(
             out_dir / "violations.json",
@@ -270,7 +276,7 @@ def run_lesson(
         )
     distance = 0.0 if state is None else state.odometer
     timed_out = reason.startswith(TIME_UP)
-    outcome = LessonOutcome(t, distance, completed, reason, out_dir, times, timed_out)
+    outcome = LessonOutcome(t, distance, completed, reason, out_dir, times, timed_out, open_at_end)
     write_json(
         out_dir / "summary.json",
         {
@@ -360,6 +366,20 @@ def _check_set_pieces(spec: LessonSpec, geometry: RoadGeometry, route: Sequence[
                 f"set_pieces[{index}]",
                 f"a set piece that fits the network ({error})",
             ) from None
+
+
+def _check_knobs(spec: LessonSpec, geometry: RoadGeometry, route: Sequence[str]) -> None:
+    """Raise `ValueError` naming a misbehaviour knob placed off the route (`@edge=` names a
+    route edge, or a junction the route crosses)."""
+    junctions = {geometry.net.getEdge(edge).getToNode().getID() for edge in route[:-1]}
+    for text in spec.misbehave:
+        knob = parse_knob(text)
+        if knob.at_edge is not None and knob.at_edge not in (*route, *junctions):
+            shown = ", ".join(route[:8]) + (", ..." if len(route) > 8 else "")
+            raise ValueError(
+                f"misbehave '{text}': '{knob.at_edge}' is neither an edge of the lesson's "
+                f"route ({shown}) nor a junction it crosses"
+            )
 
 
 def _between_ticks(listeners: Sequence[LessonListener]) -> Callable[[float], None] | None:

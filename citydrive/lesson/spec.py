@@ -6,6 +6,7 @@ was expected.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -174,7 +175,10 @@ def parse_lesson(document: Any, path: Path) -> LessonSpec:
         raise LessonFileError(path, "traffic.seed", "a whole number", traffic_seed)
     duration = document.get("duration_s")
     if duration is not None and (
-        isinstance(duration, bool) or not isinstance(duration, int | float) or duration <= 0
+        isinstance(duration, bool)
+        or not isinstance(duration, int | float)
+        or not math.isfinite(duration)
+        or duration <= 0
     ):
         raise LessonFileError(path, "duration_s", KEYS["duration_s"], duration)
     seed = document.get("seed", 1)

@@ -4,10 +4,12 @@ history), as one more follower of the lesson loop."""
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from citydrive.report.build import Report, build_report
+from citydrive.report.history_db import record_lesson
 
 
 class ReportListener:
@@ -48,13 +50,28 @@ class ReportListener:
         """Nothing to do while paused."""
 
     def lesson_ended(self, outcome: Any) -> None:
-        """Build the report of the lesson in `outcome.out_dir`."""
+        """Build the report of the lesson in `outcome.out_dir`, then record it in the
+        history; either failure is told apart and kept in `error`."""
         try:
-            self.report = build_report(
-                outcome.out_dir, profile=self.profile, db=self.db, html=self.html
-            )
+            self.report = build_report(outcome.out_dir, profile=self.profile, html=self.html)
         except Exception as error:
-            self.error = error
-            if self.say is None:
-                raise
-            self.say(f"the lesson report could not be made: {error}")
+            self._failed(error, f"the lesson report could not be made: {error}")
+            return
+        if self.db is None:
+            return
+        try:
+            recorded = record_lesson(self.db, self.report.document)
+        except Exception as error:
+            self._failed(
+                error,
+                f"the report is in {self.report.json_path}, but the lesson could not be "
+                f"recorded in the history database {self.db}: {error}",
+            )
+            return
+        self.report = replace(self.report, recorded=recorded)
+
+    def _failed(self, error: Exception, line: str) -> None:
+        self.error = error
+        if self.say is None:
+            raise error
+        self.say(line)

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 from citydrive.physics.types import Controls
-from citydrive.rules.violation import Violation
+from citydrive.rules.violation import SEVERITIES, Violation
 
 
 @dataclass(frozen=True)
@@ -36,6 +36,8 @@ class RuleEvent:
 
     violation: Violation
     final: bool
+    escalated: bool = False
+    """The fault's severity rose above the one last shown: show it again at once."""
 
 
 class Rule:
@@ -88,6 +90,10 @@ class _Window:
     total: float = 0.0
     ticks: int = 0
     context: dict[str, Any] = field(default_factory=dict)
+    shown: str = "advice"
+    """The severity last shown to the candidate."""
+    worst_t: float | None = None
+    """When the measure was at its worst [s]."""
 
 
 class WindowRule(Rule):
@@ -105,6 +111,7 @@ class WindowRule(Rule):
         super().__init__(facts, severity, **thresholds)
         self._pending: Any = None
         self._pending_worst = 0.0
+        self._pending_worst_t = 0.0
         """The worst value since the condition began to hold, before the window opened."""
         self._window: _Window | None = None
         self._clear_since: Any = None
@@ -131,25 +138,34 @@ class WindowRule(Rule):
                 self._pending = None
                 return []
             if self._pending is None:
-                self._pending, self._pending_worst = snapshot, value
-            self._pending_worst = max(self._pending_worst, value)
+                self._pending, self._pending_worst, self._pending_worst_t = snapshot, value, t
+            if value > self._pending_worst:
+                self._pending_worst, self._pending_worst_t = value, t
             if t - self._pending.t < self.ENTER_AFTER - 1e-9:
                 return []
             start = self._pending
             self._window = _Window(
-                started=start, odometer=start.ego.odometer, worst=self._pending_worst
+                started=start,
+                odometer=start.ego.odometer,
+                worst=self._pending_worst,
+                worst_t=self._pending_worst_t,
             )
             self._clear_since = None
             self._track(value, snapshot)
             opened = self._close(self._window, snapshot, final=False)
+            self._window.shown = opened.severity
             return [RuleEvent(opened, final=False)]
         self._track(value, snapshot)
         if over:
             self._clear_since = self._clear_since or snapshot
             if t - self._clear_since.t >= self.EXIT_AFTER - 1e-9:
                 return [self._end(self._clear_since, t)]
-        else:
-            self._clear_since = None
+            return []
+        self._clear_since = None
+        now = self._close(self._window, snapshot, final=False)
+        if SEVERITIES.index(now.severity) > SEVERITIES.index(self._window.shown):
+            self._window.shown = now.severity
+            return [RuleEvent(now, final=False, escalated=True)]
         return []
 
     def finish(self, snapshot: Any) -> list[RuleEvent]:
@@ -159,7 +175,8 @@ class WindowRule(Rule):
 
     def _track(self, value: float, snapshot: Any) -> None:
         window = self._window
-        window.worst = max(window.worst, value)
+        if value > window.worst:
+            window.worst, window.worst_t = value, snapshot.t
         window.total += value
         window.ticks += 1
         self.track(window, snapshot)
@@ -173,7 +190,9 @@ class WindowRule(Rule):
         self._window = None
         self._pending = None
         self._cool_until = now + self.COOL_DOWN
-        return RuleEvent(self._close(window, end, final=True), final=True)
+        decided = self._close(window, end, final=True)
+        rose = SEVERITIES.index(decided.severity) > SEVERITIES.index(window.shown)
+        return RuleEvent(decided, final=True, escalated=rose)
 
     def _close(self, window: _Window, end: Any, final: bool) -> Violation:
         start = window.started
@@ -183,6 +202,7 @@ class WindowRule(Rule):
             "duration_s": round(end.t - start.t, 2),
             "distance_m": round(end.ego.odometer - window.odometer, 1),
             "mean": round(window.total / max(window.ticks, 1), 3),
+            "t_worst": round(window.worst_t if window.worst_t is not None else start.t, 2),
         }
         return Violation(
             rule=self.rule_id,

@@ -1,5 +1,6 @@
 """`RuleBook`: runs a profile's rules over each snapshot and keeps the lesson's violations;
-turns them, and advice, into live warnings with a cool-down per rule."""
+turns them into live warnings, each with the severity that will be recorded (shown again the
+moment an open fault becomes more severe), and gives advice with a cool-down."""
 
 from __future__ import annotations
 
@@ -13,7 +14,7 @@ from citydrive.rules.registry import RULE_CLASSES
 from citydrive.rules.violation import Violation
 
 WARNING_COOL_DOWN = 5.0
-"""A rule warns again no sooner than this [s]."""
+"""Advice is given again no sooner than this [s]."""
 RED_AHEAD_MARGIN = 1.5
 """Warn of a red light when the room to stop is under this many comfortable stops [-]."""
 COMFORT_DECELERATION = 2.5
@@ -28,6 +29,8 @@ class Warning:
     rule: str
     severity: str
     message: str
+    escalated: bool = False
+    """An open fault became more severe than it was shown."""
 
 
 class RuleBook:
@@ -47,14 +50,18 @@ class RuleBook:
         warnings = []
         for rule in self.rules:
             for event in rule.check(snapshot, controls):
+                violation = event.violation
                 if event.final:
-                    self.violations.append(event.violation)
-                if not event.final or event.violation.t_start == event.violation.t_end:
-                    warnings += self._warn(
-                        snapshot.t,
-                        event.violation.rule,
-                        event.violation.severity,
-                        event.violation.message,
+                    self.violations.append(violation)
+                instant = violation.t_start == violation.t_end
+                if event.escalated:
+                    message = f"{violation.message} It is now a {violation.severity} fault."
+                    warnings.append(
+                        Warning(snapshot.t, violation.rule, violation.severity, message, True)
+                    )
+                elif not event.final or instant:
+                    warnings.append(
+                        Warning(snapshot.t, violation.rule, violation.severity, violation.message)
                     )
         warnings += self._advice(snapshot)
         return warnings
@@ -67,12 +74,12 @@ class RuleBook:
         self.violations.sort(key=lambda v: (v.t_start, v.rule))
         return self.violations
 
-    def _warn(self, t: float, rule: str, severity: str, message: str) -> list[Warning]:
+    def _advise(self, t: float, rule: str, message: str) -> list[Warning]:
         last = self._warned_at.get(rule)
         if last is not None and t - last < WARNING_COOL_DOWN:
             return []
         self._warned_at[rule] = t
-        return [Warning(t, rule, severity, message)]
+        return [Warning(t, rule, "advice", message)]
 
     def _advice(self, snapshot: Any) -> list[Warning]:
         stop = snapshot.next_stop
@@ -82,4 +89,4 @@ class RuleBook:
         needed = speed * speed / (2 * COMFORT_DECELERATION)
         if stop.distance > RED_AHEAD_MARGIN * needed:
             return []
-        return self._warn(snapshot.t, "advice_red_ahead", "advice", "Red light ahead: slow down.")
+        return self._advise(snapshot.t, "advice_red_ahead", "Red light ahead: slow down.")

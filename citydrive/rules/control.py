@@ -84,8 +84,9 @@ class HesitationRule(WindowRule):
     The road allows the lower of the limit and the comfortable speed of the tightest curve
     ahead, sqrt(`LATERAL_ACCELERATION` / curvature). The rule rests where something else
     sets the pace: a leader within `LEADER_HEADWAY` at that speed, a junction or a stop line
-    near; before the car's first move-off; and once the car has stopped on the last edge of
-    the route. Slower traffic ahead going the car's way lowers the allowed speed to its own."""
+    near; before the car's first move-off; while the engine is stalled (the stall is its own
+    fault); and once the car has stopped on the last edge of the route. Slower traffic ahead
+    going the car's way lowers the allowed speed to its own."""
 
     rule_id = "hesitation"
     default_severity = "minor"
@@ -144,6 +145,7 @@ class HesitationRule(WindowRule):
         return (
             allowed <= 0.0
             or not self._moved_off
+            or not snapshot.ego.engine_running
             or (self._arrived_on is not None and snapshot.edge_id == self._arrived_on)
             or snapshot.in_junction
             or snapshot.lane_id is None

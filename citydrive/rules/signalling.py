@@ -19,7 +19,11 @@ class IndicatorRule(Rule):
     MIN_DISTANCE = 30.0
     """[m]"""
     MOVE_OFF_STANDING = 3.0
-    """Standing this long away from junctions and traffic, then moving, is moving off [s]."""
+    """Standing this long away from junctions and traffic, then moving, is moving off [s]:
+    the first time in the lesson, and from the kerb (pulled over) later; not after a stall
+    in the middle of the road."""
+    KERB_OFFSET = 0.5
+    """Standing this far right of the centre of the right-most lane is pulled over [m]."""
     MOVING_SPEED = 0.5
     """[m/s]"""
     LANE_CHANGE_HYSTERESIS = 0.5
@@ -39,6 +43,10 @@ class IndicatorRule(Rule):
         self._swerve: tuple[tuple[str, int, int], float] | None = None
         """The last unsignalled change ((edge, from index, to index), when [s])."""
         self._standing_since: float | None = 0.0
+        self._moved_off = False
+        """The car has moved off once in the lesson."""
+        self._at_kerb = False
+        """The car stands pulled over at the kerb."""
 
     def _held(self, side: str, t: float, odometer: float) -> bool:
         if self._side != side:
@@ -128,10 +136,14 @@ class IndicatorRule(Rule):
                 self._standing_since = None
             elif self._standing_since is None:
                 self._standing_since = snapshot.t
+            self._at_kerb = self._pulled_over(snapshot)
             return []
         standing, self._standing_since = self._standing_since, None
+        first, self._moved_off = not self._moved_off, True
         if standing is None or snapshot.t - standing < self.MOVE_OFF_STANDING:
             return []
+        if not (first or self._at_kerb):
+            return []  # moving on after a stop in the lane (a stall, a wait) is no move-off
         if self._held("left", snapshot.t, snapshot.ego.odometer) or self._side == "left":
             return []
         return [
@@ -139,6 +151,15 @@ class IndicatorRule(Rule):
                 snapshot, 0.0, "You moved off without indicating.", {"manoeuvre": "moving off"}
             )
         ]
+
+    def _pulled_over(self, snapshot: Any) -> bool:
+        """Standing at the right-hand kerb: in the right-most lane (or off it), well right
+        of its centre."""
+        lane, offset = snapshot.lane_id, snapshot.lateral_offset
+        if lane is None:
+            return True
+        index = lane.rsplit("_", 1)[-1]
+        return index == "0" and offset is not None and offset <= -self.KERB_OFFSET
 
     def _fault(self, snapshot: Any, held: float, message: str, context: dict) -> RuleEvent:
         violation = self.violation(

@@ -1,11 +1,15 @@
 """`ViewerListener`: the view as a lesson listener. Each tick it takes pygame's events (for the
 window and for the input sources), updates the HUD's memory, draws the frame and, at a
 violation, saves a picture of it; while a paced lesson waits for its next tick it draws
-in-between frames (about 60 a second). It reads snapshots only; it never talks to SUMO."""
+in-between frames (about 60 a second). A violation's picture shows the moment of its worst
+measure (from the frames of the last `PICTURE_MEMORY` seconds) with its own banner; faults
+still open when the lesson ends are pictured then. It reads snapshots only; it never talks
+to SUMO."""
 
 from __future__ import annotations
 
 import gc
+from collections import deque
 from collections.abc import Iterable
 from dataclasses import replace
 from pathlib import Path
@@ -15,7 +19,7 @@ import pygame
 
 from citydrive.viewer.camera import DEFAULT_ZOOM
 from citydrive.viewer.frame import ViewFrame
-from citydrive.viewer.hud_state import BannerTracker, MessageTracker
+from citydrive.viewer.hud_state import Banner, BannerTracker, MessageTracker
 from citydrive.viewer.motion import frame_ahead
 from citydrive.viewer.next_turn import RouteGuide
 from citydrive.viewer.pictures import PictureTaker
@@ -26,6 +30,8 @@ USER_PARTY = "user"
 """Who holds the lesson after P (the pause button of a device holds it as the same party)."""
 WINDOW_CLOSED = "window closed"
 """The end reason after the window is closed or Esc is pressed."""
+PICTURE_MEMORY = 120.0
+"""Frames are kept this long for the pictures of their worst moments [s]."""
 ZOOM_IN_KEYS = (pygame.K_PLUS, pygame.K_EQUALS, pygame.K_KP_PLUS)
 ZOOM_OUT_KEYS = (pygame.K_MINUS, pygame.K_KP_MINUS)
 
@@ -66,6 +72,8 @@ class ViewerListener:
         """The frame of the last tick."""
         self.frames_between = 0
         """In-between frames drawn (see `lesson_between`)."""
+        self._recent: deque[ViewFrame] = deque()
+        """The frames of the last `PICTURE_MEMORY` seconds, oldest first."""
 
     @property
     def surface(self) -> pygame.Surface:
@@ -107,13 +115,30 @@ class ViewerListener:
             next_turn=self.guide.update(tick.snapshot) if self.guide else None,
             title=self.title,
         )
-        if self.window is None and not (tick.violations and self.pictures):
+        if self.pictures is not None:
+            self._remember(self.frame)
+            self._picture(tick.violations)
+        if self.window is None:
             return
         self.draw(self.frame)
-        if self.pictures is not None:
-            for violation in tick.violations:
-                self.pictures.save(self.surface, tick.t, violation)
         self.present()
+
+    def _remember(self, frame: ViewFrame) -> None:
+        self._recent.append(frame)
+        while self._recent and self._recent[0].t < frame.t - PICTURE_MEMORY:
+            self._recent.popleft()
+
+    def _picture(self, violations: Iterable[Any]) -> None:
+        """Save a picture of each violation at the moment of its worst measure (its start
+        for a fault of one moment), with its banner, full strength."""
+        for violation in violations:
+            worst = violation.context.get("t_worst", violation.t_start)
+            frame = min(self._recent, key=lambda f, w=worst: abs(f.t - w), default=self.frame)
+            if frame is None:
+                continue
+            banner = Banner(violation.message, violation.severity, violation.rule, 1.0)
+            self.draw(replace(frame, banner=banner, ended=None, paused_by=()))
+            self.pictures.save(self.surface, frame.t, violation)
 
     def lesson_between(self, since: float) -> None:
         """Take the events and draw the last tick carried forward by `since` [s] of
@@ -133,7 +158,9 @@ class ViewerListener:
             self.present()
 
     def lesson_ended(self, outcome) -> None:
-        """Show why the lesson ended."""
+        """Picture the faults still open at the end, then show why the lesson ended."""
+        if self.pictures is not None:
+            self._picture(getattr(outcome, "open_at_end", ()))
         if self.window is not None:
             gc.unfreeze()
         if self.window is not None and self.frame is not None:
