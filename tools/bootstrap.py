@@ -34,9 +34,13 @@ def ensure_environment(env_dir: Path, extras: str = "", fresh: bool = False) -> 
         venv.create(env_dir, with_pip=True)
     python = venv_python(env_dir)
     target = f"{ROOT}[{extras}]" if extras else str(ROOT)
-    print(f"installing {target}", flush=True)
+    print(f"installing {target} (editable: the checkout's files are used as they are)", flush=True)
     subprocess.run(
-        [str(python), "-m", "pip", "install", "--quiet", "--disable-pip-version-check", target],
+        [
+            str(python),
+            *("-m", "pip", "install", "--quiet", "--disable-pip-version-check"),
+            *("--editable", target),
+        ],
         check=True,
     )
     return python

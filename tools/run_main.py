@@ -17,7 +17,8 @@ DEFAULT_JOB = ["lesson", "run", "--headless"]
 def main(argv: list[str]) -> int:
     python = ensure_environment(ROOT / ".venv")
     job = argv or DEFAULT_JOB
-    return subprocess.run([str(python), "-m", "citydrive.cli.main", *job], cwd=ROOT).returncode
+    # the caller's working directory: paths given on the command line mean what they say
+    return subprocess.run([str(python), "-m", "citydrive.cli.main", *job]).returncode
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@ naming the file, the key and what was expected.
 from __future__ import annotations
 
 import math
+import os
 import re
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -129,6 +130,19 @@ def cars_directory() -> Path:
     return data_folder("cars")
 
 
+def user_cars_directory() -> Path:
+    """The user's own car files: $XDG_CONFIG_HOME/citydrive/cars, else
+    ~/.config/citydrive/cars. A car there is found by name like a shipped one (a shipped
+    car of the same name comes first)."""
+    base = os.environ.get("XDG_CONFIG_HOME") or str(Path.home() / ".config")
+    return Path(base) / "citydrive" / "cars"
+
+
+def user_car_names() -> list[str]:
+    """Names of the user's own car files, sorted (none if the folder does not exist)."""
+    return car_names(user_cars_directory()) if user_cars_directory().is_dir() else []
+
+
 def car_names(directory: Path | None = None) -> list[str]:
     """Names of the car files in `directory` (default: the shipped cars), sorted."""
     folder = directory or cars_directory()
@@ -136,7 +150,8 @@ def car_names(directory: Path | None = None) -> list[str]:
 
 
 def load_car(name_or_path: str | Path, directory: Path | None = None) -> CarSpec:
-    """Load one car by name (``civic``) from `directory`, or from a path to a YAML file.
+    """Load one car by name (``civic``) from `directory` (default: the shipped cars, then
+    the user's own, `user_cars_directory`), or from a path to a YAML file.
 
     Raises:
         CarFileError: the file is missing or any value in it is invalid.
@@ -144,9 +159,18 @@ def load_car(name_or_path: str | Path, directory: Path | None = None) -> CarSpec
     path = Path(name_or_path)
     if path.suffix not in (".yaml", ".yml"):
         path = (directory or cars_directory()) / f"{name_or_path}.yaml"
+        own = user_cars_directory() / f"{name_or_path}.yaml"
+        if not path.exists() and directory is None and own.exists():
+            path = own
         if not path.exists():
-            known = ", ".join(car_names(directory)) or "none"
-            raise CarFileError(path, None, f"an existing car file (known cars: {known})")
+            names = car_names(directory) + ([] if directory else user_car_names())
+            known = ", ".join(names) or "none"
+            raise CarFileError(
+                path,
+                None,
+                f"an existing car file (known cars: {known}; your own go in "
+                f"{user_cars_directory()})",
+            )
     return parse_car(read_yaml(path, CarFileError, "car file"), path)
 
 

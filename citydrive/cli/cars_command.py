@@ -1,4 +1,5 @@
-"""`citydrive cars [--json]`: the cars there are."""
+"""`citydrive cars [--json]`: the cars there are, the shipped ones and the user's own
+(`cars.user_cars_directory`)."""
 
 from __future__ import annotations
 
@@ -6,6 +7,7 @@ import argparse
 import json
 
 from citydrive.cars import load_cars
+from citydrive.cars.loader import load_car, user_car_names
 
 
 def register(commands) -> None:
@@ -17,10 +19,13 @@ def register(commands) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """List every car file."""
-    cars = load_cars()
+    shipped = load_cars()
+    known = {car.name for car in shipped}
+    own = [load_car(name) for name in user_car_names() if name not in known]
     rows = [
         {
             "name": car.name,
+            "own": car in own,
             "model": car.model,
             "mass_kg": car.mass,
             "peak_torque_nm": car.peak_torque,
@@ -30,7 +35,7 @@ def run(args: argparse.Namespace) -> int:
             "gears": list(car.gear_ratios),
             "differential_ratio": car.differential_ratio,
         }
-        for car in cars
+        for car in (*shipped, *own)
     ]
     if args.json:
         print(json.dumps(rows, indent=2))

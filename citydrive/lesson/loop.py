@@ -29,6 +29,7 @@ from citydrive.lesson.drills import DRILL_SOURCE, DrillUnavailable, plan_drill
 from citydrive.lesson.engines import make_engine
 from citydrive.lesson.listeners import LessonInfo, LessonListener, TickReport
 from citydrive.lesson.log import LessonLog
+from citydrive.lesson.place_names import place_names
 from citydrive.lesson.records import message_events, tick_record, write_json
 from citydrive.lesson.spec import LessonFileError, LessonSpec
 from citydrive.rules import LessonFacts, RuleBook, judge, load_profile
@@ -146,7 +147,8 @@ def run_lesson(
     profile = load_profile(spec.profile)
     roads = _route_roads(geometry, route)
     passable = frozenset(road for road in roads if passable_road(geometry, road))
-    book = RuleBook(profile, LessonFacts(car.length, car.width, roads, passable))
+    places = place_names(geometry, route)
+    book = RuleBook(profile, LessonFacts(car.length, car.width, roads, passable, places))
     notices = _network_notices(geometry)
     for notice in notices:
         if warn:

@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from citydrive.city.geometry import RoadGeometry
+from citydrive.lesson.place_names import place_names
 from citydrive.report import formatting
 from citydrive.report.advice import advice
 from citydrive.report.network import route_edge_lengths
@@ -26,6 +27,7 @@ from citydrive.report.scoring import (
 from citydrive.report.source import LessonSource
 from citydrive.report.trace import Trace, route_progress
 from citydrive.rules import Profile, Violation
+from citydrive.rules.places import PlaceNames
 
 UNKNOWN_CANDIDATE = "unknown"
 """The candidate of a lesson that names none."""
@@ -108,6 +110,7 @@ def build_document(
     completion = 1.0 if completed else route_completion
     verdict = verdict_of(scored, profile, completed)
     distance = summary.get("distance_m", round(trace.total_distance, 2))
+    names = place_names(geometry, route) if geometry is not None and route else PlaceNames()
     network = str(lesson.get("network", ""))
 
     document = {
@@ -158,7 +161,9 @@ def build_document(
         "verdict": verdict.to_dict(),
         "score": driving_score(scored, completion, verdict.assessed),
         "categories": category_grid(scored, profile),
-        "violations": [_violation(n, s, source, trace) for n, s in enumerate(scored, start=1)],
+        "violations": [
+            _violation(n, s, source, trace, names) for n, s in enumerate(scored, start=1)
+        ],
         "advice": advice(scored, categories(profile)),
         "instructor": instructor_entries(source),
     }
@@ -185,8 +190,12 @@ def instructor_entries(source: LessonSource) -> list[dict[str, Any]]:
     ]
 
 
-def _violation(number: int, scored: Scored, source: LessonSource, trace: Trace) -> dict[str, Any]:
+def _violation(
+    number: int, scored: Scored, source: LessonSource, trace: Trace, names: PlaceNames
+) -> dict[str, Any]:
     v = scored.violation
+    into = trace.distance_at(v.t_start)
+    where = names.place(v.edge) if v.edge else "off the road"
     item = {
         "number": number,
         "rule": v.rule,
@@ -199,7 +208,8 @@ def _violation(number: int, scored: Scored, source: LessonSource, trace: Trace) 
         "y": v.y,
         "edge": v.edge,
         "lane": v.lane,
-        "distance_m": round(trace.distance_at(v.t_start), 1),
+        "distance_m": round(into, 1),
+        "place": f"{where}, {into / 1000.0:.2f} km into the lesson",
         "measured": v.measured,
         "threshold": v.threshold,
         "unit": str(v.context.get("unit", "")),

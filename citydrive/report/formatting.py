@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 KMH_PER_MS = 3.6
@@ -25,35 +26,49 @@ def km(distance: float | None) -> str:
 
 
 def evidence(violation: dict[str, Any]) -> str:
-    """Measured value against the threshold, in words and display units.
+    """Measured value against the rule's limit, in words and display units, rounded (one
+    decimal, two where one would make them look equal).
 
     `violation` is a report violation (measured and threshold in the rule's unit, named by
-    `unit`; m/s shown as km/h).
+    `unit`; m/s shown as km/h, radians as degrees).
     """
     measured, threshold = violation.get("measured"), violation.get("threshold")
     unit = violation.get("unit") or ""
     context = violation.get("context") or {}
     if violation["rule"] == "speeding" and "peak_kmh" in context:
-        allowed = "" if threshold is None else f", allowed up to {kmh(threshold)}"
         peak, limit = context["peak_kmh"], context.get("limit_kmh", 0.0)
-        return f"{peak:.0f} km/h where the limit is {limit:.0f} km/h{allowed}"
-    if measured is None and threshold is None:
+        tolerated = "" if threshold is None else f" ({kmh(threshold)} over it tolerated)"
+        return f"{peak:.0f} km/h where the limit is {limit:.0f} km/h{tolerated}"
+    if measured is None:
         return "-"
-    if unit.startswith("m/s") and not unit.startswith("m/s^2"):
-        rest = unit[len("m/s") :].strip()
-        return f"{_kmh_or_dash(measured)} {rest}; threshold {_kmh_or_dash(threshold)}".strip()
-    return f"{_number(measured)} {unit}; threshold {_number(threshold)}".replace("  ", " ")
+    symbol, _, words = unit.partition(" ")
+    scale, shown = _display_unit(symbol)
+    digits = 1
+    if threshold is not None and f"{measured * scale:.1f}" == f"{threshold * scale:.1f}":
+        digits = 2
+    text = f"{measured * scale:.{digits}f} {shown} {words}".strip()
+    if threshold is None or violation["rule"] in NO_LIMIT_SHOWN:
+        return text
+    side = "at least" if measured < threshold else "at most"
+    return f"{text} ({side} {threshold * scale:.{digits}f} {shown})".replace(" )", ")")
 
 
-def _kmh_or_dash(value: float | None) -> str:
-    return "-" if value is None else f"{value * KMH_PER_MS:.1f} km/h"
+NO_LIMIT_SHOWN = ("collision", "off_route")
+"""Rules whose threshold is no limit a candidate would be told."""
 
 
-def _number(value: float | None) -> str:
-    return "-" if value is None else f"{value:g}"
+def _display_unit(symbol: str) -> tuple[float, str]:
+    """(factor, display symbol) of a rule's unit symbol."""
+    if symbol == "m/s":
+        return KMH_PER_MS, "km/h"
+    if symbol == "m/s^2":
+        return 1.0, "m/s²"
+    if symbol == "rad":
+        return math.degrees(1.0), "°"
+    return 1.0, symbol
 
 
 def place(violation: dict[str, Any]) -> str:
-    """Where a violation happened: its road and coordinates [m]."""
-    road = violation.get("edge") or "off road"
-    return f"{road} ({violation['x']:.0f}, {violation['y']:.0f})"
+    """Where a violation happened, in words: the road by its name and how far into the
+    lesson (reports before schema 2: the road's id)."""
+    return violation.get("place") or str(violation.get("edge") or "off the road")

@@ -44,6 +44,7 @@ VIOLATION_SCHEMA = _object(
         "edge": _OPT_STRING,
         "lane": _OPT_STRING,
         "distance_m": _NUMBER,
+        "place": _STRING,
         "measured": _OPT_NUMBER,
         "threshold": _OPT_NUMBER,
         "unit": _STRING,

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 from citydrive.physics.types import Controls
+from citydrive.rules.places import PlaceNames
 from citydrive.rules.violation import SEVERITIES, Violation
 
 
@@ -27,6 +28,8 @@ class LessonFacts:
     passable_roads: frozenset[str] = frozenset()
     """Those of them with one lane each way, where a broken-down car is passed on the other
     side."""
+    places: PlaceNames = field(default_factory=PlaceNames)
+    """How messages name roads, junctions and road users."""
 
 
 @dataclass(frozen=True)

@@ -43,7 +43,7 @@ class CollisionRule(Rule):
                         measured=abs(ego.speed),
                         threshold=self.MIN_SPEED,
                         context={"other_vehicle": other, "unit": "m/s at impact"},
-                        message=f"You collided with vehicle {other} at "
+                        message=f"You collided with {self.facts.places.vehicle(other)} at "
                         f"{abs(ego.speed_kmh):.0f} km/h.",
                     ),
                     final=True,

@@ -181,7 +181,8 @@ class HesitationRule(WindowRule):
     def describe(self, window: _Window, end: Any) -> tuple[str, str]:
         return (
             self.severity,
-            f"You drove far below the limit on {window.started.edge_id} with the road clear.",
+            f"You drove far below the limit on {self.facts.places.place(window.started.edge_id)} "
+            "with the road clear.",
         )
 
 
@@ -221,6 +222,6 @@ class RouteRule(Rule):
         violation = self.violation(
             self._off_since,
             context={"unit": ""},
-            message=f"You left the lesson route onto {edge}.",
+            message=f"You left the lesson route onto {self.facts.places.place(edge)}.",
         )
         return RuleEvent(violation, final=True)

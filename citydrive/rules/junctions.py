@@ -54,7 +54,8 @@ class StopSignRule(Rule):
                 "sign": kind,
                 "unit": "m/s, slowest at the line",
             },
-            message=f"You did not stop at the {kind} of junction {entry.junction_id}.",
+            message=f"You did not stop at the {kind} of "
+            f"{self.facts.places.junction(entry.junction_id)}.",
         )
         return [RuleEvent(violation, final=True)]
 
@@ -130,8 +131,9 @@ class YieldRule(Rule):
                 "other_link_state": culprit.link_state,
                 "unit": "m/s^2 the other braked",
             },
-            message=f"You did not give way at junction {junction}: vehicle "
-            f"{culprit.vehicle_id}, which had priority, had to brake hard.",
+            message=f"You did not give way at {self.facts.places.junction(junction)}: "
+            f"{self.facts.places.vehicle(culprit.vehicle_id)}, which had priority, had to "
+            "brake hard.",
         )
         return [RuleEvent(violation, final=True)]
 
@@ -172,6 +174,7 @@ class JunctionStopRule(Rule):
             measured=snapshot.t - self._since.t,
             threshold=self.MIN_TIME,
             context={"junction": junction, "unit": "s standing"},
-            message=f"You stopped inside junction {junction} with the way clear.",
+            message=f"You stopped inside {self.facts.places.junction(junction)} with the way "
+            "clear.",
         )
         return [RuleEvent(violation, final=True)]

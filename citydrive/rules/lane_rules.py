@@ -69,7 +69,7 @@ class WrongWayRule(WindowRule):
         window.context["unit"] = "rad"
 
     def describe(self, window: _Window, end: Any) -> tuple[str, str]:
-        where = window.started.edge_id
+        where = self.facts.places.place(window.started.edge_id)
         return self.severity, f"You drove the wrong way on {where}."
 
 
@@ -170,7 +170,7 @@ class LaneKeepingRule(WindowRule):
         window.context["unit"] = "m from the lane centre"
 
     def describe(self, window: _Window, end: Any) -> tuple[str, str]:
-        where = window.started.edge_id
+        where = self.facts.places.place(window.started.edge_id)
         return (
             self.severity,
             f"You did not keep to your lane on {where} (off centre by {window.worst:.1f} m).",

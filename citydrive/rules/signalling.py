@@ -74,8 +74,8 @@ class IndicatorRule(Rule):
                     self._fault(
                         snapshot,
                         held_time if side == needed else 0.0,
-                        f"You did not indicate {needed} before {what} at junction "
-                        f"{exit_.junction_id}.",
+                        f"You did not indicate {needed} before {what} at "
+                        f"{self.facts.places.junction(exit_.junction_id)}.",
                         {"junction": exit_.junction_id, "movement": exit_.direction},
                     )
                 )
@@ -119,7 +119,8 @@ class IndicatorRule(Rule):
             self._fault(
                 snapshot,
                 0.0,
-                f"You changed lanes to the {needed} on {edge} without indicating.",
+                f"You changed lanes to the {needed} on {self.facts.places.place(edge)} "
+                "without indicating.",
                 {"from_lane": committed[0], "to_lane": lane},
             )
         ]

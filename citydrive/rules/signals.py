@@ -58,7 +58,8 @@ class RedLightRule(Rule):
                         "over_line_m": None if over is None else round(over, 2),
                         "unit": "m/s when crossing",
                     },
-                    message=f"You crossed the stop line at junction {entry.junction_id} on red.",
+                    message=f"You crossed the stop line at "
+                    f"{self.facts.places.junction(entry.junction_id)} on red.",
                 ),
                 final=True,
             )
@@ -129,7 +130,8 @@ class AmberRule(Rule):
                 "unit": "m to the line at amber",
             },
             message=(
-                f"You went through amber at junction {junction}: you had {distance:.0f} m to stop "
+                f"You went through amber at {self.facts.places.junction(junction)}: you had "
+                f"{distance:.0f} m to stop "
                 f"and needed {needed:.0f} m."
             ),
         )

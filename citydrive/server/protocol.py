@@ -130,7 +130,13 @@ def json_tick(tick: Any) -> dict[str, Any]:
         "signals": dict(snap.signals),
         "collisions": list(snap.collisions),
         "warnings": [
-            {"t": w.t, "rule": w.rule, "severity": w.severity, "message": w.message}
+            {
+                "t": w.t,
+                "rule": w.rule,
+                "severity": w.severity,
+                "message": w.message,
+                "escalated": w.escalated,
+            }
             for w in tick.warnings
         ],
         "violations": [v.to_dict() for v in tick.violations],

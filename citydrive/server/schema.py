@@ -42,7 +42,15 @@ _VEHICLE = _object(
         "signals": {"type": "integer", "minimum": 0},
     }
 )
-_WARNING = _object({"t": _NUMBER, "rule": _STRING, "severity": _STRING, "message": _STRING})
+_WARNING = _object(
+    {
+        "t": _NUMBER,
+        "rule": _STRING,
+        "severity": _STRING,
+        "message": _STRING,
+        "escalated": {"type": "boolean"},
+    }
+)
 _VIOLATION = _object(
     {
         "rule": _STRING,

@@ -322,7 +322,8 @@ def tick_report(message: dict[str, Any]) -> TickReport:
         ),
         snapshot=snapshot,
         warnings=tuple(
-            Warning(w["t"], w["rule"], w["severity"], w["message"]) for w in message["warnings"]
+            Warning(w["t"], w["rule"], w["severity"], w["message"], w.get("escalated", False))
+            for w in message["warnings"]
         ),
         violations=tuple(Violation(**v) for v in message["violations"]),
         messages=tuple(

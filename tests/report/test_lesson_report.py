@@ -201,3 +201,20 @@ def test_speed_figure_marks_the_faults_where_they_were_driven(lesson_copy):
     ]
     driven = np.cumsum([abs(t["speed"]) * 0.1 for t in ticks if t["t"] <= speeding["t_start"]])
     assert speeding["distance_m"] == pytest.approx(driven[-1], abs=0.1)
+
+
+NETWORK_ID = re.compile(r"\b(J\d+|RB_[NESW])\b|_")
+"""The artificial city's junction and edge ids (edges are FROM_TO)."""
+
+
+def test_messages_and_places_name_no_network_id(lesson_copy):
+    document = build_report(lesson_copy, html=False).document
+    assert document["violations"]
+    for v in document["violations"]:
+        for text in (v["message"], v["place"], v["evidence"]):
+            assert not NETWORK_ID.search(text), text
+    speeding, indicator = document["violations"]
+    assert speeding["place"].startswith("Elm Street, ")  # J1_J2
+    assert "km into the lesson" in speeding["place"]
+    assert "the junction of Centre Street, Elm Street and Hill Road" in indicator["message"]
+    assert "tolerated" in speeding["evidence"] and "km/h" in speeding["evidence"]

@@ -17,11 +17,13 @@ from citydrive.rules.collision import CollisionRule
 from citydrive.rules.control import HesitationRule
 from citydrive.rules.junctions import YieldRule
 from citydrive.rules.lane_rules import LaneKeepingRule, OffRoadRule
+from citydrive.rules.places import PlaceNames
 from citydrive.rules.signalling import IndicatorRule
 from citydrive.rules.signals import RedLightRule
 from citydrive.rules.speeding import SpeedingRule
 
-FACTS = LessonFacts(car_length=4.4, car_width=1.7, route_edges=("E", "F"))
+NAMES = PlaceNames({"E": "Elm Street"}, {"J7": "the junction of Elm Street and Oak Lane"})
+FACTS = LessonFacts(car_length=4.4, car_width=1.7, route_edges=("E", "F"), places=NAMES)
 KMH = 1 / 3.6
 
 
@@ -295,7 +297,9 @@ def test_lane_change_counts_once_well_into_the_new_lane():
     # hysteresis 0.5 m: the front must be 0.5 m past the line (1.1 m from the centre)
     assert swerve(-1.13) == []
     found = swerve(-1.07)
-    assert [v.message for v in found] == ["You changed lanes to the left on E without indicating."]
+    assert [v.message for v in found] == [
+        "You changed lanes to the left on Elm Street without indicating."
+    ]
 
 
 def test_a_swerve_and_back_is_one_fault():

@@ -16,11 +16,13 @@ from citydrive.rules.control import HarshBrakingRule, HesitationRule, RouteRule,
 from citydrive.rules.following import FollowingDistanceRule
 from citydrive.rules.junctions import JunctionStopRule, StopSignRule, YieldRule
 from citydrive.rules.lane_rules import LaneKeepingRule, OffRoadRule, WrongWayRule
+from citydrive.rules.places import PlaceNames
 from citydrive.rules.signalling import IndicatorRule
 from citydrive.rules.signals import AmberRule, RedLightRule
 from citydrive.rules.speeding import SpeedingRule
 
-FACTS = LessonFacts(car_length=4.4, car_width=1.7, route_edges=("E", "F"))
+NAMES = PlaceNames({"E": "Elm Street"}, {"J7": "the junction of Elm Street and Oak Lane"})
+FACTS = LessonFacts(car_length=4.4, car_width=1.7, route_edges=("E", "F"), places=NAMES)
 TICKS = [round(0.1 * i, 1) for i in range(1, 301)]
 
 
@@ -32,7 +34,10 @@ def test_red_light_counts_once_the_rear_is_over_the_line():
     found = drive(rule, approach + crossing + inside)
     assert len(found) == 1
     assert found[0].t_start == pytest.approx(1.1) and found[0].context["junction"] == "J7"
-    assert found[0].message == "You crossed the stop line at junction J7 on red."
+    assert (
+        found[0].message
+        == "You crossed the stop line at the junction of Elm Street and Oak Lane on red."
+    )
 
 
 def test_red_light_front_over_the_line_but_rear_not_is_no_violation():
@@ -79,7 +84,7 @@ def test_stop_sign_needs_a_full_stop_in_the_zone():
     assert passage(0.0) == []
     rolled = passage(1.2)
     assert len(rolled) == 1 and rolled[0].measured == pytest.approx(1.2)
-    assert "stop sign of junction J7" in rolled[0].message
+    assert "stop sign of the junction of Elm Street and Oak Lane" in rolled[0].message
 
 
 def test_speeding_that_dips_under_the_limit_for_one_tick_is_one_episode():
@@ -193,7 +198,7 @@ def test_indicator_before_turns_and_lane_changes():
     rule = IndicatorRule(FACTS)
     change = [snap(0.1 * (i + 1), 10.0, lane_id="E_0" if i < 20 else "E_1") for i in range(30)]
     assert [v.message for v in drive(rule, change)] == [
-        "You changed lanes to the left on E without indicating."
+        "You changed lanes to the left on Elm Street without indicating."
     ]
 
 
