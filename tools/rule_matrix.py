@@ -68,6 +68,7 @@ def run_task(task: dict) -> dict:
         row["counts"] = dict(Counter(v["rule"] for v in report["violations"]))
         row["reason"] = outcome.reason
         row["shown_as_recorded"] = shown_as_recorded(Path(task["out"]), report["violations"])
+        row["messages_with_ids"] = messages_with_ids(task["spec"].network, report["violations"])
     except Exception as error:
         where = traceback.extract_tb(error.__traceback__)[-1]
         row["error"] = (
@@ -98,6 +99,30 @@ def shown_as_recorded(out: Path, violations: list[dict]) -> list[bool]:
     return same
 
 
+def messages_with_ids(network: Path, violations: list[dict]) -> list[str]:
+    """The messages that name one of the network's edge or junction ids (an id of digits
+    only where it stands as a place: after 'on', 'onto', 'junction' or 'at')."""
+    import re
+
+    from citydrive.city import RoadGeometry
+
+    net = RoadGeometry.load(Path(network)).net
+    ids = {e.getID() for e in net.getEdges(withInternal=True)} | {n.getID() for n in net.getNodes()}
+    found = []
+    for v in violations:
+        words = re.findall(r"[\w:#.-]+", v["message"])
+        named = [
+            word
+            for before, word in zip(["", *words], words, strict=False)
+            if word in ids and (not word.isdigit() or before in ("on", "onto", "junction", "at"))
+        ]
+        if named:
+            found.append(v["message"])
+    return found
+
+
+IDS: list[str] = []
+"""Messages of the runs that name a network id."""
 SHOWN: list[bool] = []
 """Every fault of the runs: was it shown live with the severity recorded?"""
 
@@ -112,6 +137,7 @@ def run_all(tasks: list[dict], workers: int, what: str = "lessons") -> list[dict
         rows = list(pool.map(run_task, tasks))
     for row in rows:
         SHOWN.extend(row.get("shown_as_recorded", []))
+        IDS.extend(row.get("messages_with_ids", []))
     return rows
 
 
@@ -314,6 +340,7 @@ def main(argv: list[str] | None = None) -> int:
         print()
         zoo_table(Zoo(names, args.seed, workers, args.out))
     print(f"\nshown live with the severity recorded: {sum(SHOWN)} of {len(SHOWN)} faults")
+    print(f"messages naming a network id: {len(IDS)}" + "".join(f"\n  {m}" for m in IDS[:10]))
     print(f"\n{time.perf_counter() - started:.0f} s with {workers} workers", file=sys.stderr)
     return 0
 

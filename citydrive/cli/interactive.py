@@ -40,6 +40,11 @@ def pick_driver(
     if source.connected:
         device = source.device
         say(f"driving with {device.name} (profile {device.profile.id})")
+        if device_profile is None and "*" in device.profile.match:
+            say(
+                f"warning: no profile is made for {device.name}, so its axes and pedals are "
+                "guessed; make one with `citydrive joystick calibrate`"
+            )
         return source
     for problem in source.problems:
         say(f"device left out: {problem}")

@@ -9,7 +9,12 @@ import re
 from pathlib import Path
 
 from citydrive.drivers.calibration import DEFAULT_ROTATION_DEG, write_profile
-from citydrive.drivers.profile_files import match_profile, parse_profile, shipped_profiles
+from citydrive.drivers.profile_files import (
+    match_profile,
+    parse_profile,
+    shipped_profiles,
+    user_devices_folder,
+)
 
 
 def register(commands) -> None:
@@ -24,7 +29,9 @@ def register(commands) -> None:
         "calibrate", help="write a device profile by moving each axis and pressing each button"
     )
     calibrate.add_argument("--index", type=int, default=0, help="device number (see `list`)")
-    calibrate.add_argument("--out", type=Path, help="profile file to write (YAML)")
+    calibrate.add_argument(
+        "--out", type=Path, help="profile file to write (YAML; default: your own devices folder)"
+    )
     calibrate.add_argument(
         "--rotation-deg",
         type=float,
@@ -82,10 +89,12 @@ def run_calibrate(args: argparse.Namespace) -> int:
         rotation = DEFAULT_ROTATION_DEG if generic else matched.steering.rotation_deg
     print(f"calibrating {device.name} ({device.axes} axes, {device.buttons} buttons)")
     document = run_calibration(device.index, lambda line: print(line, flush=True), rotation)
-    out = args.out or Path(f"{_slug(device.name)}.yaml")
+    out = args.out or user_devices_folder() / f"{_slug(device.name)}.yaml"
     parse_profile(document, out)  # the written file must load
+    out.parent.mkdir(parents=True, exist_ok=True)
     write_profile(document, out)
-    print(f"profile written to {out}; use it with `citydrive lesson run --device {out}`")
+    found = "" if args.out else " (found from now on: this device is matched by its name)"
+    print(f"profile written to {out}{found}; use it with `citydrive lesson run --device {out}`")
     return 0
 
 

@@ -35,7 +35,7 @@ from citydrive.drivers.device_profile import (
     PedalInput,
     check_against_device,
 )
-from citydrive.drivers.profile_files import match_profile, shipped_profiles
+from citydrive.drivers.profile_files import known_profiles, match_profile
 from citydrive.physics.types import Controls, VehicleState
 
 WHEEL_PARTY = "wheel"
@@ -158,7 +158,7 @@ class JoystickSource:
         open_input()
         self.control = control
         self.fixed_profile = profile
-        self.profiles = profiles or shipped_profiles()
+        self.profiles = profiles or known_profiles()
         self.gears = GearSelector(max_gear)
         self.stalk = IndicatorStalk(profile.self_cancel if profile else True)
         self.horn = False

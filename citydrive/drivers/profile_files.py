@@ -4,6 +4,7 @@ the key and what was expected."""
 
 from __future__ import annotations
 
+import os
 import re
 from collections.abc import Mapping
 from importlib import resources
@@ -30,6 +31,23 @@ def devices_folder() -> Path:
     return Path(str(resources.files("citydrive.drivers") / "devices"))
 
 
+def user_devices_folder() -> Path:
+    """The user's own profiles (written by `citydrive joystick calibrate`):
+    $XDG_CONFIG_HOME/citydrive/devices, else ~/.config/citydrive/devices."""
+    base = os.environ.get("XDG_CONFIG_HOME") or str(Path.home() / ".config")
+    return Path(base) / "citydrive" / "devices"
+
+
+def known_profiles() -> dict[str, DeviceProfile]:
+    """The user's own profiles and the shipped ones by id, highest priority first (a user's
+    profile with a shipped id replaces it)."""
+    own = user_devices_folder()
+    mine = [load_profile(path) for path in sorted(own.glob("*.yaml"))] if own.is_dir() else []
+    profiles = {**shipped_profiles(), **{p.id: p for p in mine}}
+    ordered = sorted(profiles.values(), key=lambda p: (-p.priority, p.id))
+    return {p.id: p for p in ordered}
+
+
 def shipped_profiles() -> dict[str, DeviceProfile]:
     """Every shipped profile by id, highest priority first."""
     profiles = [load_profile(path) for path in sorted(devices_folder().glob("*.yaml"))]
@@ -38,9 +56,10 @@ def shipped_profiles() -> dict[str, DeviceProfile]:
 
 
 def find_profile(name_or_path: str | Path) -> DeviceProfile:
-    """A shipped profile by id (e.g. 'logitech-g29'), or a profile file by path."""
+    """A known profile by id (e.g. 'logitech-g29', or one of the user's own), or a profile
+    file by path."""
     text = str(name_or_path)
-    shipped = shipped_profiles()
+    shipped = known_profiles()
     if text in shipped:
         return shipped[text]
     path = Path(text)
@@ -55,7 +74,7 @@ def match_profile(
     device_name: str, profiles: Mapping[str, DeviceProfile] | None = None
 ) -> DeviceProfile | None:
     """The highest-priority profile whose patterns match `device_name`, None if none does."""
-    candidates = [p for p in (profiles or shipped_profiles()).values() if p.matches(device_name)]
+    candidates = [p for p in (profiles or known_profiles()).values() if p.matches(device_name)]
     if not candidates:
         return None
     return min(candidates, key=lambda p: (-p.priority, p.id))

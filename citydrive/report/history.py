@@ -38,6 +38,8 @@ class LessonEntry:
     assessed: bool
     """The route was driven to its end; a lesson not assessed is listed but left out of the
     trends."""
+    report_html: str | None
+    """Where its report page was written, if known."""
     driving_score: float | None
     faults: int
     by_category: dict[str, int]
@@ -126,7 +128,7 @@ def candidate_lessons(db_path: str | Path, candidate: str) -> list[LessonEntry]:
         rows = connection.execute(
             "SELECT l.id, l.started_at, l.recorded_at, l.name, l.profile, l.passed, "
             "l.verdict_reason, l.distance_m, l.duration_s, l.complete, l.driving_score, "
-            "l.assessed "
+            "l.assessed, l.report_html "
             "FROM lessons l JOIN candidates c ON c.id = l.candidate_id WHERE c.name = ? "
             "ORDER BY COALESCE(l.started_at, l.recorded_at), l.recorded_at, l.id",
             (candidate,),
@@ -156,6 +158,7 @@ def candidate_lessons(db_path: str | Path, candidate: str) -> list[LessonEntry]:
             complete=bool(row[9]),
             driving_score=row[10],
             assessed=bool(row[11]),
+            report_html=row[12],
             faults=sum(counts.get(row[0], {}).values()),
             by_category=dict(sorted(counts.get(row[0], {}).items())),
         )

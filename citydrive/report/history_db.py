@@ -113,9 +113,11 @@ def was_assessed(document: dict[str, Any]) -> bool:
 
 
 def _v3(connection: sqlite3.Connection) -> None:
-    """v3: `lessons.assessed`; a lesson that did not reach its route's end is not assessed,
-    so it is not passed and has no driving score."""
+    """v3: `lessons.assessed` (a lesson that did not reach its route's end is not assessed,
+    so it is not passed and has no driving score) and `lessons.report_html`, where the
+    lesson's report page was written (unknown for older rows)."""
     connection.execute("ALTER TABLE lessons ADD COLUMN assessed INTEGER NOT NULL DEFAULT 0")
+    connection.execute("ALTER TABLE lessons ADD COLUMN report_html TEXT")
     rows = connection.execute("SELECT id, report_json FROM lessons").fetchall()
     for lesson_id, text in rows:
         if was_assessed(json.loads(text)):
@@ -225,7 +227,9 @@ class RecordResult:
     """False when the lesson was already there (its row was brought up to date)."""
 
 
-def _store(connection: sqlite3.Connection, document: dict[str, Any]) -> bool:
+def _store(
+    connection: sqlite3.Connection, document: dict[str, Any], report_html: str | None
+) -> bool:
     candidate = document["candidate"]
     connection.execute("INSERT OR IGNORE INTO candidates (name) VALUES (?)", (candidate,))
     (candidate_id,) = connection.execute(
@@ -239,7 +243,8 @@ def _store(connection: sqlite3.Connection, document: dict[str, Any]) -> bool:
     connection.execute(
         "INSERT OR REPLACE INTO lessons (id, candidate_id, name, started_at, recorded_at, "
         "profile, passed, verdict_reason, duration_s, distance_m, complete, report_json, "
-        "driving_score, assessed) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+        "driving_score, assessed, report_html) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
         (
             lesson_id,
             candidate_id,
@@ -255,6 +260,7 @@ def _store(connection: sqlite3.Connection, document: dict[str, Any]) -> bool:
             json.dumps(document, separators=(",", ":")),
             document["score"]["driving_score"],
             int(was_assessed(document)),
+            report_html,
         ),
     )
     connection.executemany(
@@ -285,9 +291,11 @@ def record_lesson(db_path: str | Path, report: Any) -> RecordResult:
     Recording a lesson already there (same log) replaces it, so nothing is counted twice.
     """
     document = report if isinstance(report, dict) else report.document
+    html = None if isinstance(report, dict) else report.html_path
+    where = None if html is None else str(Path(html).resolve())
     connection = open_history(db_path)
     try:
-        inserted = write(connection, lambda c: _store(c, document))
+        inserted = write(connection, lambda c: _store(c, document, where))
     finally:
         connection.close()
     return RecordResult(document["lesson_id"], document["candidate"], inserted)

@@ -5,12 +5,13 @@ from __future__ import annotations
 
 import io
 from html import escape
+from pathlib import Path
 
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from citydrive.report import formatting
-from citydrive.report.history import CandidateHistory
+from citydrive.report.history import CHANGE_SHARE, RECENT_LESSONS, CandidateHistory
 from citydrive.report.html_page import image, page, table
 from citydrive.report.plots import DPI, PNG_METADATA
 
@@ -30,7 +31,11 @@ def faults_per_km_figure(history: CandidateHistory) -> bytes:
             linewidth=1.5,
             label=category,
         )
-    ax.set_xticks(numbers, [lesson.date[:10] for lesson in history.lessons], rotation=30)
+    labels = [
+        f"{n}\n{when(lesson.date)}" + ("" if lesson.assessed else "\n(not assessed)")
+        for n, lesson in zip(numbers, history.lessons, strict=True)
+    ]
+    ax.set_xticks(numbers, labels, fontsize=7)
     ax.set_xlabel("lesson")
     ax.set_ylabel("faults per km [1/km]")
     ax.set_ylim(bottom=0.0)
@@ -44,6 +49,18 @@ def faults_per_km_figure(history: CandidateHistory) -> bytes:
     return buffer.getvalue()
 
 
+def when(date: str) -> str:
+    """An ISO 8601 time as 'YYYY-MM-DD HH:MM' (as recorded, UTC)."""
+    return date[:16].replace("T", " ")
+
+
+def _report_link(entry) -> str:
+    if not entry.report_html:
+        return "-"
+    url = Path(entry.report_html).as_uri()
+    return f'<a href="{escape(url)}">report</a>'
+
+
 def _rate(value: float | None) -> str:
     return "-" if value is None else f"{value:.2f}"
 
@@ -54,13 +71,14 @@ def render_history(history: CandidateHistory) -> str:
     lessons = [
         [
             str(n),
-            escape(e.date),
+            escape(when(e.date)),
             escape(e.name),
             escape(e.profile),
             e.verdict_title + ("" if e.complete else " (log cut short)"),
             formatting.km(e.distance_m),
             str(e.faults),
             "-" if e.driving_score is None else f"{100 * e.driving_score:.0f}",
+            _report_link(e),
         ]
         for n, e in enumerate(history.lessons, start=1)
     ]
@@ -79,12 +97,19 @@ def render_history(history: CandidateHistory) -> str:
         f"<h1>{escape(title)}</h1>",
         f'<p class="meta">{len(history.lessons)} lesson(s) recorded.</p>',
         "<h2>Lessons</h2>",
-        table(["#", "date", "lesson", "profile", "verdict", "distance", "faults", "score"], lessons)
+        table(
+            ["#", "date (UTC)", "lesson", "profile", "verdict", "distance", "faults", "score", ""],
+            lessons,
+        )
         if lessons
         else "<p>No lessons recorded.</p>",
         "<h2>Faults per km by category</h2>",
         image(faults_per_km_figure(history), "faults per km by category over the lessons"),
         "<h2>What improved and what did not</h2>",
+        f"<p>Latest: the last {RECENT_LESSONS} assessed lessons (at most half of them); "
+        "earlier: the assessed lessons before those. A change under "
+        f"{100 * CHANGE_SHARE:.0f} % is no change. Lessons not assessed (the route not "
+        "driven to its end) are listed above but left out here.</p>",
         f"<p>{' '.join(summary)}</p>" if summary else "",
         table(["category", "earlier [1/km]", "latest [1/km]", "change"], trends)
         if trends

@@ -32,7 +32,14 @@ td.num { text-align: right; }
 .mark-blue { background: #d3e3f8; }
 .cell-hit { font-weight: bold; background: #fde9e4; }
 img.figure { max-width: 100%; height: auto; display: block; margin: 0.4em 0; }
-img.picture { max-width: 240px; height: auto; }
+img.picture { max-width: 240px; height: auto; cursor: zoom-in; }
+img.picture:focus { position: fixed; inset: 2vh 2vw; max-width: 96vw; max-height: 96vh;
+                    width: auto; margin: auto; z-index: 10; cursor: zoom-out;
+                    box-shadow: 0 0 0 100vmax rgba(0, 0, 0, 0.75); outline: none; }
+.legend span { display: inline-block; width: 0.9em; height: 0.9em; border-radius: 50%;
+               margin: 0 0.3em 0 0.9em; vertical-align: middle; }
+.legend .advice { background: #4a90d9; } .legend .minor { background: #e8a33d; }
+.legend .serious { background: #d9472b; } .legend .dangerous { background: #8e1f8e; }
 p.meta { color: #555; margin-top: 0; }
 footer { margin-top: 2em; color: #777; font-size: 0.8em; }
 """
@@ -43,9 +50,11 @@ def data_uri(png: bytes) -> str:
     return "data:image/png;base64," + base64.b64encode(png).decode("ascii")
 
 
-def image(png: bytes, alt: str, css_class: str = "figure") -> str:
-    """An inline <img> of a PNG."""
-    return f'<img class="{css_class}" src="{data_uri(png)}" alt="{escape(alt)}">'
+def image(png: bytes, alt: str, css_class: str = "figure", enlarge: bool = False) -> str:
+    """An inline <img> of a PNG; `enlarge`: a click shows it full size over the page (CSS
+    only, the page runs no script); a click beside it brings it back."""
+    focus = ' tabindex="0" title="click to enlarge"' if enlarge else ""
+    return f'<img class="{css_class}" src="{data_uri(png)}" alt="{escape(alt)}"{focus}>'
 
 
 def table(headers: list[str], rows: list[list[Any]], row_attrs: list[str] | None = None) -> str:

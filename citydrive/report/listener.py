@@ -60,7 +60,7 @@ class ReportListener:
         if self.db is None:
             return
         try:
-            recorded = record_lesson(self.db, self.report.document)
+            recorded = record_lesson(self.db, self.report)
         except Exception as error:
             self._failed(
                 error,

@@ -8,6 +8,7 @@ thread), and saved with fixed metadata so the same lesson gives the same bytes.
 from __future__ import annotations
 
 import io
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -16,6 +17,8 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.collections import LineCollection, PolyCollection
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.ticker import FuncFormatter
 
 from citydrive.city.geometry import RoadGeometry
 from citydrive.report.formatting import KMH_PER_MS
@@ -28,6 +31,8 @@ MAP_MARGIN = 60.0
 MAP_MIN_SPAN = 300.0
 """The map shows at least this much of the world across [m]."""
 ROAD_GREY = "#c8c8c8"
+LABEL_SPACING = 0.035
+"""Fault numbers on the map are at least this share of the map's width apart [-]."""
 SEVERITY_COLOURS = {
     "advice": "#4a90d9",
     "minor": "#e8a33d",
@@ -138,21 +143,33 @@ def map_figure(
         scatter = ax.scatter(
             [v["x"] for v in violations],
             [v["y"] for v in violations],
-            s=260,
-            c="white",
-            edgecolors=[SEVERITY_COLOURS[v["severity"]] for v in violations],
-            linewidths=2.5,
+            s=40,
+            c=[SEVERITY_COLOURS[v["severity"]] for v in violations],
+            edgecolors="white",
+            linewidths=1.0,
             zorder=5,
         )
-        for v in violations:
+        spots = label_spots(
+            [(v["x"], v["y"]) for v in violations], LABEL_SPACING * (bounds[2] - bounds[0])
+        )
+        for v, spot in zip(violations, spots, strict=True):
             ax.annotate(
                 str(v["number"]),
                 (v["x"], v["y"]),
+                xytext=spot,
+                textcoords="data",
                 ha="center",
                 va="center",
                 fontsize=8,
                 fontweight="bold",
                 zorder=6,
+                bbox={
+                    "boxstyle": "circle,pad=0.3",
+                    "facecolor": "white",
+                    "edgecolor": SEVERITY_COLOURS[v["severity"]],
+                    "linewidth": 2.0,
+                },
+                arrowprops={"arrowstyle": "-", "color": "#333333", "linewidth": 0.8},
             )
         markers = tuple(
             MapMarker(v["number"], float(x), float(y))
@@ -161,35 +178,81 @@ def map_figure(
     ax.set_xlim(bounds[0], bounds[2])
     ax.set_ylim(bounds[1], bounds[3])
     ax.set_aspect("equal")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
+    if len(trace):
+        _ticks_from(ax.xaxis, float(trace.x[0]), bounds[0], bounds[2])
+        _ticks_from(ax.yaxis, float(trace.y[0]), bounds[1], bounds[3])
+    ax.set_xlabel("east of the start [m]")
+    ax.set_ylabel("north of the start [m]")
+    _severity_legend(figure)
     ax.set_title("The drive, coloured by speed; numbers mark the faults")
     return MapFigure(_png(figure), markers, tuple(bounds))
 
 
+def label_spots(points: Sequence[tuple[float, float]], spacing: float) -> list[tuple[float, float]]:
+    """Where to put each point's label so that no two labels are nearer than `spacing`
+    [m]: on the point where it is free, else on the nearest free spot of rings around it."""
+    spots: list[tuple[float, float]] = []
+    for x, y in points:
+        candidates = [(x, y)] + [
+            (x + ring * spacing * math.cos(a), y + ring * spacing * math.sin(a))
+            for ring in range(1, 6)
+            for a in np.linspace(math.pi / 4, math.pi / 4 + 2 * math.pi, 8 * ring, endpoint=False)
+        ]
+        spot = next(
+            (
+                c
+                for c in candidates
+                if all(math.hypot(c[0] - sx, c[1] - sy) >= spacing for sx, sy in spots)
+            ),
+            candidates[-1],
+        )
+        spots.append(spot)
+    return spots
+
+
+def _ticks_from(axis, origin: float, low: float, high: float) -> None:
+    """Round ticks [m] counted from `origin` (the start), labelled from it."""
+    steps = (10, 20, 50, 100, 200, 500, 1000, 2000, 5000)
+    step = next(
+        (s for s in steps if (high - low) / s <= 8), 10 ** math.ceil(math.log10(high - low))
+    )
+    first, last = math.ceil((low - origin) / step), math.floor((high - origin) / step)
+    axis.set_ticks([origin + k * step for k in range(first, last + 1)])
+    axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v - origin:.0f}"))
+
+
+def _severity_legend(figure: Figure) -> None:
+    """What the marker colours mean, under the plot."""
+    handles = [
+        Line2D([], [], marker="o", linestyle="", color=colour, label=severity)
+        for severity, colour in SEVERITY_COLOURS.items()
+    ]
+    figure.legend(handles=handles, loc="outside lower center", ncols=len(handles), fontsize=8)
+
+
 def speed_figure(trace: Trace, violations: Sequence[dict[str, Any]]) -> bytes:
-    """Speed and the speed limit [km/h] over the distance driven [km], faults shaded."""
+    """Speed and the speed limit [km/h] over lesson time [s] (the distance driven [km] on
+    the top axis), faults shaded."""
     figure = Figure(figsize=(9.0, 3.6), layout="constrained")
     ax = figure.add_subplot()
     distance_km = trace.distance / 1000.0
     ax.plot(
-        distance_km,
+        trace.t,
         trace.limit * KMH_PER_MS,
         drawstyle="steps-post",
         color="#555555",
         linewidth=1.2,
         label="limit",
     )
-    ax.plot(distance_km, trace.speed * KMH_PER_MS, color="#1f6fb4", linewidth=1.4, label="speed")
+    ax.plot(trace.t, trace.speed * KMH_PER_MS, color="#1f6fb4", linewidth=1.4, label="speed")
     top = max(
         float(np.nanmax(trace.speed, initial=0.0)), float(np.nanmax(trace.limit, initial=0.0))
     )
     top = top * KMH_PER_MS * 1.15 + 5.0
     for v in violations:
-        start = trace.distance_at(v["t_start"]) / 1000.0
-        end = trace.distance_at(v["t_end"]) / 1000.0
+        start, end = v["t_start"], v["t_end"]
         colour = SEVERITY_COLOURS[v["severity"]]
-        if end - start > 1e-3:
+        if end - start > 0.05:
             ax.axvspan(start, end, color=colour, alpha=0.25, linewidth=0)
         else:
             ax.axvline(start, color=colour, linewidth=1.5)
@@ -203,9 +266,18 @@ def speed_figure(trace: Trace, violations: Sequence[dict[str, Any]]) -> bytes:
             color=colour,
         )
     ax.set_ylim(0.0, top)
-    if len(trace):
-        ax.set_xlim(0.0, max(float(distance_km[-1]), 1e-3))
-    ax.set_xlabel("distance [km]")
+    if len(trace) >= 2:
+        ax.set_xlim(0.0, max(float(trace.t[-1]), 0.1))
+        along = np.maximum.accumulate(distance_km) + np.arange(len(distance_km)) * 1e-9
+        top_axis = ax.secondary_xaxis(
+            "top",
+            functions=(
+                lambda t: np.interp(t, trace.t, along),
+                lambda d: np.interp(d, along, trace.t),
+            ),
+        )
+        top_axis.set_xlabel("distance driven [km]")
+    ax.set_xlabel("lesson time [s]")
     ax.set_ylabel("speed [km/h]")
     ax.grid(alpha=0.3)
     ax.legend(loc="lower right", fontsize=8)

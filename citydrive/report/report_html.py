@@ -131,7 +131,7 @@ def _picture(violation: dict[str, Any], lesson_dir: Path) -> str:
         return ""
     if not png.startswith(PNG_SIGNATURE):
         return ""
-    return image(png, f"the moment of fault {violation['number']}", "picture")
+    return image(png, f"the moment of fault {violation['number']}", "picture", enlarge=True)
 
 
 def _violations(document: dict[str, Any], lesson_dir: Path) -> str:
@@ -159,7 +159,11 @@ def _violations(document: dict[str, Any], lesson_dir: Path) -> str:
         row += [escape(v["evidence"]), escape(v["message"]), _picture(v, lesson_dir)]
         rows.append(row)
         attrs.append(f'id="fault-{v["number"]}" data-rule="{escape(v["rule"])}"')
-    return table(headers, rows, attrs)
+    legend = "".join(f'<span class="{s}"></span>{s}' for s in ("advice", *FAULT_SEVERITIES))
+    note = "click a picture to see it full size"
+    return f'<p class="legend">Severity:{legend} &middot; {note}</p>\n' + table(
+        headers, rows, attrs
+    )
 
 
 def _grid(document: dict[str, Any]) -> str:

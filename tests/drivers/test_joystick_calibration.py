@@ -13,6 +13,7 @@ import pygame
 import pytest
 
 from citydrive.cli import joystick_command
+from citydrive.cli.interactive import pick_driver
 from citydrive.drivers.calibration import (
     SETTLE_TIME,
     SKIP_AFTER,
@@ -22,8 +23,16 @@ from citydrive.drivers.calibration import (
 )
 from citydrive.drivers.device_profile import BUTTON_ACTIONS
 from citydrive.drivers.joystick import InputPump, JoystickSource, open_input, run_calibration
-from citydrive.drivers.profile_files import load_profile, parse_profile
+from citydrive.drivers.profile_files import (
+    devices_folder,
+    find_profile,
+    load_profile,
+    match_profile,
+    parse_profile,
+    user_devices_folder,
+)
 from citydrive.drivers.virtual_joystick import VirtualJoystick, VirtualJoystickError
+from citydrive.lesson.control import LessonControl
 from citydrive.physics.types import VehicleState
 
 
@@ -154,3 +163,31 @@ def test_joystick_list_shows_name_guid_axes_buttons_and_profile(wheel, capsys):
     assert "Garage Wheel Mk1" in out and "4 axes, 16 buttons" in out
     assert "-> profile generic-wheel" in out and "guid " in out
     assert "logitech-g29" in out
+
+
+def test_a_wheel_with_only_the_generic_profile_is_told_to_calibrate(wheel):
+    heard: list[str] = []
+    source = pick_driver(None, LessonControl(), 5, heard.append)
+    assert isinstance(source, JoystickSource)
+    assert any(
+        "Garage Wheel Mk1" in line and "citydrive joystick calibrate" in line for line in heard
+    )
+
+
+def test_a_profile_in_the_user_folder_is_found_by_id_and_matched_by_name(
+    wheel, tmp_path, monkeypatch
+):
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path))
+    shipped = (devices_folder() / "generic-wheel.yaml").read_text()
+    own = user_devices_folder()
+    own.mkdir(parents=True)
+    text = shipped.replace('match: ["*"]', 'match: ["*Garage Wheel*"]').replace(
+        "priority: 0", "priority: 5"
+    )
+    (own / "garage-wheel.yaml").write_text(text)
+    assert find_profile("garage-wheel").id == "garage-wheel"
+    assert match_profile("Garage Wheel Mk1").id == "garage-wheel"
+    heard: list[str] = []
+    pick_driver(None, LessonControl(), 5, heard.append)
+    assert any("profile garage-wheel" in line for line in heard)
+    assert not any("calibrate" in line for line in heard)

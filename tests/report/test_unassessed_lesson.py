@@ -5,9 +5,11 @@ out of the trends; it never passes and gets no driving score."""
 from __future__ import annotations
 
 import json
+import re
 
 from citydrive.cli.main import main
 from citydrive.report.history import candidate_history
+from citydrive.report.history_html import render_history
 
 
 def test_a_clean_lesson_stopped_early_is_not_assessed_anywhere(tmp_path, capsys):
@@ -40,6 +42,11 @@ def test_a_clean_lesson_stopped_early_is_not_assessed_anywhere(tmp_path, capsys)
     assert entry.verdict_title == "incomplete, not assessed"
     assert main(["history", "Ann", "--db", str(db)]) == 0
     assert "incomplete, not assessed" in capsys.readouterr().out
+    assert entry.report_html == str((out / "report.html").resolve())
+    page = render_history(history)
+    assert f'<a href="{(out / "report.html").resolve().as_uri()}">report</a>' in page
+    assert re.search(r"<td>\d{4}-\d\d-\d\d \d\d:\d\d</td>", page), "date and time"
+    assert "Latest: the last 3 assessed lessons" in page and "left out here" in page
 
 
 def test_the_history_leaves_lessons_not_assessed_out_of_the_trends(tmp_path, capsys):

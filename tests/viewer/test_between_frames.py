@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import time
 
 import pytest
 
@@ -60,10 +61,16 @@ class _Recording(ViewerListener):
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
         self.drawn: list[tuple[str, float, float, float]] = []
+        self.ticks_at: list[tuple[float, float]] = []
+        """Wall time [s] each tick began and ended being drawn."""
+        self.between_at: list[float] = []
+        """Wall time [s] of each in-between frame."""
 
     def lesson_tick(self, tick):
+        began = time.perf_counter()
         super().lesson_tick(tick)
         self.drawn.append(("tick", tick.t, tick.state.x, tick.state.y))
+        self.ticks_at.append((began, time.perf_counter()))
 
     def lesson_between(self, since):
         count = self.frames_between
@@ -71,20 +78,34 @@ class _Recording(ViewerListener):
         if self.frames_between > count:
             ego = frame_ahead(self.frame, since).ego
             self.drawn.append(("between", self.frame.t + since, ego.x, ego.y))
+            self.between_at.append(time.perf_counter())
+
+
+WAITED = 0.06
+"""A gap between two ticks' frames this long [s] is the pacer waiting (the work of a tick
+without drawing takes a few milliseconds on an idle machine): it must hold an in-between
+frame."""
 
 
 def test_a_paced_lesson_draws_in_between_frames_in_the_window(tmp_path):
+    """Counted against the pacing achieved, so a loaded machine whose ticks run late (and
+    leave the pacer little to wait for) does not fail it: every gap in which the pacer
+    waited holds an in-between frame."""
     window = Window((640, 480))
     viewer = _Recording(tmp_path, window=window)
     spec = find_lesson("first-drive").with_overrides(duration=8.0, traffic_vph=0.0)
     try:
-        run_lesson(spec, tmp_path, listeners=[viewer], speed=2.0)  # room for a loaded machine
+        run_lesson(spec, tmp_path, listeners=[viewer], speed=1.0)
     finally:
         window.close()
     ticks = [d for d in viewer.drawn if d[0] == "tick"]
-    between = [d for d in viewer.drawn if d[0] == "between"]
     assert len(ticks) == 80
-    assert len(between) >= 0.5 * len(ticks), "about one in-between frame a tick at 2x"
+    ends = [end for _, end in viewer.ticks_at[:-1]]
+    starts = [began for began, _ in viewer.ticks_at[1:]]
+    waits = [(end, began) for end, began in zip(ends, starts, strict=True) if began - end > WAITED]
+    assert waits, "a lesson at real time leaves the pacer time to wait"
+    empty = [w for w in waits if not any(w[0] <= t <= w[1] for t in viewer.between_at)]
+    assert not empty, f"{len(empty)} of {len(waits)} waits drew no in-between frame"
     # each in-between frame lies on the way from its tick to the next one
     checked = 0
     for index, drawn in enumerate(viewer.drawn[:-1]):
@@ -98,7 +119,7 @@ def test_a_paced_lesson_draws_in_between_frames_in_the_window(tmp_path):
         travelled = math.dist(before[2:], drawn[2:])
         assert 0.0 < travelled <= 1.5 * step + 0.05
         checked += 1
-    assert checked >= 10
+    assert checked >= min(10, len(waits) // 2)
 
 
 def test_the_remote_view_reads_the_pace_of_the_stream_from_its_ticks():
