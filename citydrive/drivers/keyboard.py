@@ -25,7 +25,15 @@ STEER_RETURN_RATE = 2.0
 THROTTLE_RATES = (1.5, 3.0)
 """Throttle pressed, released [1/s]."""
 BRAKE_RATES = (2.0, 4.0)
-"""Brake pressed, released [1/s]."""
+"""Brake pressed, released [1/s]: pressed up to `BRAKE_FIRM`, and beyond `BRAKE_HARD`."""
+BRAKE_FIRM = 0.25
+"""A key has no pressure, so the brake first goes to a firm stop's pedal (about 3 m/s^2)..."""
+BRAKE_HARD = 0.4
+"""... then creeps to this while the key stays down (a 1.2 s tap brakes like a foot, not
+like a stamp) ..."""
+BRAKE_CREEP_RATE = 0.08
+"""... at this rate [1/s], then goes on to full braking at `BRAKE_RATES` (an emergency
+stop: full after about 2.3 s held)."""
 CLUTCH_RATES = (5.0, 1.5)
 """Clutch pressed, released [1/s]: in quickly, out gently, so a start need not stall."""
 MAX_STEP = 0.2
@@ -55,6 +63,22 @@ PRESSES = {
 }
 """Keys pressed once for an action."""
 GEAR_KEYS = {pygame.K_1: 1, pygame.K_2: 2, pygame.K_3: 3, pygame.K_4: 4, pygame.K_5: 5}
+
+
+def _brake_ramp(value: float, held: bool, dt: float) -> float:
+    """The brake moved for `dt` [s] with its key `held`: quickly to `BRAKE_FIRM`, slowly
+    to `BRAKE_HARD`, quickly to full; released at `BRAKE_RATES`."""
+    if not held:
+        return _ramp(value, 0.0, BRAKE_RATES, dt)
+    stages = ((BRAKE_FIRM, BRAKE_RATES[0]), (BRAKE_HARD, BRAKE_CREEP_RATE), (1.0, BRAKE_RATES[0]))
+    for top, rate in stages:
+        if dt <= 0.0:
+            break
+        if value >= top:
+            continue
+        step = min(dt, (top - value) / rate)
+        value, dt = value + rate * step, dt - step
+    return min(value, 1.0)
 
 
 def _ramp(value: float, target: float, rates: tuple[float, float], dt: float) -> float:
@@ -109,7 +133,7 @@ class KeyboardSource:
         else:
             self.steer = _ramp(self.steer, wanted, (STEER_RATE, STEER_RATE), dt)
         self.throttle = _ramp(self.throttle, float(self._holding("throttle")), THROTTLE_RATES, dt)
-        self.brake = _ramp(self.brake, float(self._holding("brake")), BRAKE_RATES, dt)
+        self.brake = _brake_ramp(self.brake, self._holding("brake"), dt)
         self.clutch = _ramp(self.clutch, float(self._holding("clutch")), CLUTCH_RATES, dt)
         return Controls(
             steer=self.steer,

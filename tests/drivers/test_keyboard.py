@@ -12,6 +12,9 @@ import pygame
 import pytest
 
 from citydrive.drivers.keyboard import (
+    BRAKE_CREEP_RATE,
+    BRAKE_FIRM,
+    BRAKE_HARD,
     BRAKE_RATES,
     STEER_RATE,
     STEER_RETURN_RATE,
@@ -67,7 +70,20 @@ def test_held_keys_ramp_the_controls_smoothly(keyboard):
     released = drive(keyboard, 1.4, 0.2)
     assert released.throttle == pytest.approx(1.0 - THROTTLE_RATES[1] * 0.2)
     assert released.steer == pytest.approx(1.0 - STEER_RETURN_RATE * 0.2)
-    assert released.brake == pytest.approx(BRAKE_RATES[0] * 0.2)
+    assert released.brake == pytest.approx(
+        BRAKE_FIRM + BRAKE_CREEP_RATE * (0.2 - BRAKE_FIRM / BRAKE_RATES[0])
+    )
+
+
+def test_a_brake_tap_brakes_like_a_foot_and_a_long_press_brakes_fully(keyboard):
+    """A key has no pressure: 1.2 s on it gives a firm stop's pedal, about 2.3 s full braking."""
+    drive(keyboard, 0.0, 0.0)
+    keys(keyboard, down(pygame.K_DOWN))
+    tap = drive(keyboard, 0.0, 1.2)
+    assert BRAKE_FIRM < tap.brake <= BRAKE_HARD
+    assert drive(keyboard, 1.2, 1.2).brake == 1.0
+    keys(keyboard, up(pygame.K_DOWN))
+    assert drive(keyboard, 2.4, 0.1).brake == pytest.approx(1.0 - BRAKE_RATES[1] * 0.1)
 
 
 def test_clutch_goes_in_fast_and_out_gently(keyboard):
@@ -104,3 +120,22 @@ def test_indicator_keys_toggle_and_self_cancel_after_the_turn(keyboard):
     assert drive(keyboard, 0.3, 0.6).indicator == "left"  # turning left
     keys(keyboard, up(pygame.K_LEFT))
     assert drive(keyboard, 0.9, 1.0).indicator == "off"  # the wheel came back
+
+
+def test_a_brake_tap_at_50_kmh_is_not_harsh_braking_for_any_car():
+    """1.2 s on the brake key at 50 km/h, through the reference engine, against the rule."""
+    from citydrive.cars import load_car, load_cars
+    from citydrive.drivers.keyboard import _brake_ramp
+    from citydrive.physics.reference import PhysicsEngine
+    from citydrive.physics.types import Controls
+    from citydrive.rules.control import HarshBrakingRule
+
+    for car in load_cars():
+        engine = PhysicsEngine(load_car(car.name))
+        state = VehicleState(speed=13.9, gear=3, engine_speed=250.0, engine_running=True)
+        brake, worst = 0.0, 0.0
+        for _ in range(12):
+            brake = _brake_ramp(brake, True, 0.1)
+            state = engine.step(state, Controls(brake=brake, clutch=1.0), 0.1)
+            worst = max(worst, -state.acceleration)
+        assert 2.5 < worst < HarshBrakingRule.LIMIT, car.name
