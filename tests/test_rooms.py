@@ -5,6 +5,8 @@ view and the wheel and keyboard sources import pygame, and the lower rooms never
 from __future__ import annotations
 
 import ast
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -14,8 +16,9 @@ ROOMS_BELOW = {
     "cars": {"files", "resources"},
     "physics": {"cars"},
     "ann": {"cars", "physics", "resources"},
-    "rules": {"physics", "files", "resources"},
-    "city": {"cars", "physics", "resources"},
+    "world": {"cars", "physics", "resources"},
+    "rules": {"physics", "world", "files", "resources"},
+    "city": {"cars", "physics", "world", "resources"},
 }
 """What each lower room may import from the rest of citydrive (besides itself)."""
 PYGAME_ALLOWED = ("viewer/", "drivers/joystick.py", "drivers/keyboard.py")
@@ -51,3 +54,24 @@ def test_each_module_keeps_to_its_room(path):
             if name.startswith("citydrive.") and name.split(".")[1] != room
         }
         assert reached <= ROOMS_BELOW[room], f"{relative} reaches {reached - ROOMS_BELOW[room]}"
+
+
+PLAIN_ROOMS = ("citydrive.world", "citydrive.rules", "citydrive.report", "citydrive.physics")
+"""Rooms that must load without SUMO (libsumo, traci, the SUMO wheel) or a screen."""
+
+
+def test_the_plain_rooms_load_neither_sumo_nor_pygame():
+    """Imported in a fresh interpreter: none of these pulls libsumo, traci, the SUMO wheel
+    (`sumo`) or pygame into `sys.modules`."""
+    code = (
+        "import sys\n"
+        + "".join(f"import {room}\n" for room in PLAIN_ROOMS)
+        + "import citydrive.world.route_path, citydrive.world.junction_events\n"
+        + "import citydrive.report.build, citydrive.rules.book\n"
+        + "print(sorted(m for m in sys.modules if m.split('.')[0] in "
+        + "('libsumo', 'traci', 'sumo', 'pygame')))"
+    )
+    loaded = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    ).stdout.strip()
+    assert loaded == "[]", loaded

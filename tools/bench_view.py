@@ -31,7 +31,6 @@ os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
 import numpy as np
 import pygame
 
-from citydrive.city.snapshot import NearbyVehicle
 from citydrive.lesson.catalogue import find_lesson
 from citydrive.lesson.loop import run_lesson
 from citydrive.viewer.camera import DEFAULT_ZOOM
@@ -40,6 +39,7 @@ from citydrive.viewer.listener import ViewerListener
 from citydrive.viewer.road_layer import TILE_SIZE
 from citydrive.viewer.scene import SceneRenderer
 from citydrive.viewer.window import DEFAULT_SIZE, Window
+from citydrive.world.snapshot import NearbyVehicle
 
 GOAL_MS = 1000.0 / 60.0
 """[ms]"""

@@ -36,8 +36,8 @@ from concurrent.futures.process import BrokenProcessPool
 from dataclasses import replace
 from pathlib import Path
 
-from citydrive.city import CityError
 from citydrive.city.zoo import ZOO, build_zoo
+from citydrive.world import CityError
 
 DEFAULT_OUT = Path(tempfile.gettempdir()) / "citydrive-zoo"
 UTURN_ROAD = 40.0
@@ -53,9 +53,9 @@ def run_one(task: dict) -> dict:
     try:
         import numpy as np
 
-        from citydrive.city import RoadGeometry
         from citydrive.lesson.loop import run_lesson
         from citydrive.lesson.spec import spot_lesson
+        from citydrive.world import RoadGeometry
 
         net = Path(task["net"])
         geometry = RoadGeometry.load(net)
@@ -114,7 +114,7 @@ def uturn_places(geometry) -> tuple[list[tuple[str, str, str, str]], int]:
     network that a Civic can make, with at least `UTURN_ROAD` m of road before and after,
     and the number of the network's turnarounds open to cars."""
     from citydrive.cars import load_car
-    from citydrive.city.turnaround import turnaround_links
+    from citydrive.world.turnaround import turnaround_links
 
     car = load_car("civic")
     graph = geometry.drive_graph
@@ -302,7 +302,7 @@ def print_networks(paths: dict[str, Path]) -> None:
 
 def print_uturn_places(paths: dict[str, Path]) -> None:
     """How many turnarounds each network has and through how many a Civic's U-turn fits."""
-    from citydrive.city import RoadGeometry
+    from citydrive.world import RoadGeometry
 
     print("| network | turnarounds open to cars | U-turn routes a Civic fits |")
     print("|---|---|---|")

@@ -32,7 +32,6 @@ from collections import Counter
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-from citydrive.city import CityError, RoadGeometry
 from citydrive.city.zoo import ZOO, build_network
 from citydrive.lesson.careful_run import CarefulRun
 from citydrive.lesson.catalogue import find_lesson, lesson_files
@@ -40,6 +39,7 @@ from citydrive.lesson.demonstrations import DEMONSTRATIONS
 from citydrive.lesson.spec import spot_lesson
 from citydrive.lesson.zoo_demonstrations import FINDERS, KNOB_RULES, NoPlace, plan_demonstration
 from citydrive.rules.registry import RULE_CLASSES
+from citydrive.world import CityError, RoadGeometry
 
 DEFAULT_OUT = Path(tempfile.gettempdir()) / "citydrive-rule-matrix"
 ROUTE_LENGTH = 3000.0
@@ -104,7 +104,7 @@ def messages_with_ids(network: Path, violations: list[dict]) -> list[str]:
     only where it stands as a place: after 'on', 'onto', 'junction' or 'at')."""
     import re
 
-    from citydrive.city import RoadGeometry
+    from citydrive.world import RoadGeometry
 
     net = RoadGeometry.load(Path(network)).net
     ids = {e.getID() for e in net.getEdges(withInternal=True)} | {n.getID() for n in net.getNodes()}

@@ -1,10 +1,11 @@
-"""The city room: SUMO through libsumo (the only package that imports it), background
-traffic, the learner's car as a real SUMO vehicle, per-tick `WorldSnapshot`s, and road
-geometry from sumolib.
+"""The city room: SUMO through libsumo (the only package that imports it) — the simulation
+process, background traffic, the learner's car as a real SUMO vehicle, the per-tick
+`WorldSnapshot` read from it, set pieces placed in it, and the network zoo built with the
+wheel's netgenerate and netconvert.
 
-`citydrive.city.snapshot` and `citydrive.city.geometry` do not load libsumo, so rules and
-viewers can use them without a simulation; the names below that need libsumo load it on
-first use.
+The plain world model (snapshots, road geometry, routes, the route path) is
+`citydrive.world`, which needs no SUMO. Nothing here is imported eagerly: each name loads
+its module, and with it libsumo, on first use.
 """
 
 from __future__ import annotations
@@ -12,38 +13,26 @@ from __future__ import annotations
 from importlib import import_module
 from typing import TYPE_CHECKING, Any
 
-from citydrive.city.errors import CityError
-from citydrive.city.geometry import Connection, LaneInfo, RoadGeometry
-from citydrive.city.pose import Pose
-from citydrive.city.routes import CentreLine
-from citydrive.city.snapshot import (
-    JunctionEntry,
-    JunctionExit,
-    Leader,
-    NearbyVehicle,
-    NextSignal,
-    NextStop,
-    WorldSnapshot,
-)
-from citydrive.city.traffic import TrafficSpec, traffic_file
-
 if TYPE_CHECKING:
     from citydrive.city.city import BareRunResult, City, TickCosts, bare_run
     from citydrive.city.ego import EgoBridge
     from citydrive.city.sumo_process import SumoProcess
+    from citydrive.city.traffic import TrafficSpec, traffic_file
 
-_NEEDS_LIBSUMO = {
+_MODULES = {
     "BareRunResult": "citydrive.city.city",
     "City": "citydrive.city.city",
     "TickCosts": "citydrive.city.city",
     "bare_run": "citydrive.city.city",
     "EgoBridge": "citydrive.city.ego",
     "SumoProcess": "citydrive.city.sumo_process",
+    "TrafficSpec": "citydrive.city.traffic",
+    "traffic_file": "citydrive.city.traffic",
 }
 
 
 def __getattr__(name: str) -> Any:
-    module = _NEEDS_LIBSUMO.get(name)
+    module = _MODULES.get(name)
     if module is None:
         raise AttributeError(f"module 'citydrive.city' has no attribute '{name}'")
     return getattr(import_module(module), name)
@@ -51,24 +40,11 @@ def __getattr__(name: str) -> Any:
 
 __all__ = [
     "BareRunResult",
-    "CentreLine",
     "City",
-    "CityError",
-    "Connection",
     "EgoBridge",
-    "JunctionEntry",
-    "JunctionExit",
-    "LaneInfo",
-    "Leader",
-    "NearbyVehicle",
-    "NextSignal",
-    "NextStop",
-    "Pose",
-    "RoadGeometry",
     "SumoProcess",
     "TickCosts",
     "TrafficSpec",
-    "WorldSnapshot",
     "bare_run",
     "traffic_file",
 ]

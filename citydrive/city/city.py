@@ -19,16 +19,16 @@ from citydrive.city._libsumo import LIBSUMO_ERRORS
 from citydrive.city._libsumo import libsumo as ls
 from citydrive.city.director import SetPieceDirector
 from citydrive.city.ego import CONTEXT_RANGE, EGO_ID, EgoBridge
-from citydrive.city.errors import CityError
-from citydrive.city.geometry import RoadGeometry
 from citydrive.city.observer import SnapshotBuilder
-from citydrive.city.pose import Pose
-from citydrive.city.routes import start_pose
-from citydrive.city.set_pieces import SetPiece
-from citydrive.city.snapshot import WorldSnapshot
 from citydrive.city.sumo_process import STEP_LENGTH, SumoProcess
 from citydrive.city.traffic import TrafficSpec, traffic_file, without_departures_from
 from citydrive.physics.types import Indicator, VehicleState
+from citydrive.world.errors import CityError
+from citydrive.world.geometry import RoadGeometry
+from citydrive.world.pose import Pose
+from citydrive.world.routes import start_pose
+from citydrive.world.set_pieces import SetPiece
+from citydrive.world.snapshot import WorldSnapshot
 
 INSERTION_CLEARANCE = 15.0
 """A background car inserted with its front bumper this close to the learner's car's centre

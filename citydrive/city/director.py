@@ -11,11 +11,10 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from citydrive.city._libsumo import libsumo as ls
-from citydrive.city.errors import CityError
-from citydrive.city.geometry import RoadGeometry
-from citydrive.city.set_pieces import (
-    AMBER,
-    GREEN,
+from citydrive.world import link_states
+from citydrive.world.errors import CityError
+from citydrive.world.geometry import RoadGeometry
+from citydrive.world.set_pieces import (
     HOLD_DISTANCE,
     AmberOnApproach,
     PriorityCar,
@@ -24,7 +23,7 @@ from citydrive.city.set_pieces import (
     StoppedCar,
     amber_follows_green,
 )
-from citydrive.city.snapshot import HAZARD_BIT, STANDING_SPEED
+from citydrive.world.snapshot import HAZARD_BIT, STANDING_SPEED
 
 HELD_FOR = 1.0e6
 """How long a held phase lasts unless the set piece ends it [s]."""
@@ -206,7 +205,7 @@ class SetPieceDirector:
             self._let_go(index, tls)  # held up (a queue, a red it met): no drill this time
             return
         if state == "hurrying":
-            if signal.state not in GREEN:
+            if signal.state not in link_states.GREEN:
                 self._call(f"hurrying {tls} on", _hurry, tls)
                 return
             self._call(f"holding {tls} green", ls.trafficlight.setPhaseDuration, tls, HELD_FOR)
@@ -244,15 +243,15 @@ def _amber_after(tls: str, link: int) -> int | None:
     phase = ls.trafficlight.getPhase(tls)
     for _ in range(len(states)):
         phase = (phase + 1) % len(states)
-        if states[phase][link] not in GREEN:
-            return phase if states[phase][link] in AMBER else None
+        if states[phase][link] not in link_states.GREEN:
+            return phase if states[phase][link] in link_states.AMBER else None
     return None
 
 
 def _hurry(tls: str) -> None:
     """End the running phase now unless it is an amber one (those run their full time)."""
     current = ls.trafficlight.getPhase(tls)
-    if not any(c in AMBER for c in _plan_states(tls)[current]):
+    if not any(c in link_states.AMBER for c in _plan_states(tls)[current]):
         ls.trafficlight.setPhaseDuration(tls, 0.0)
 
 

@@ -14,9 +14,9 @@ from typing import NamedTuple
 from citydrive.cars.spec import CarSpec
 from citydrive.city._libsumo import LIBSUMO_ERRORS, tc
 from citydrive.city._libsumo import libsumo as ls
-from citydrive.city.geometry import RoadGeometry
 from citydrive.city.sumo_process import SumoProcess
 from citydrive.physics.types import Indicator, VehicleState
+from citydrive.world.geometry import RoadGeometry
 
 EGO_ID = "ego"
 """SUMO vehicle id of the learner's car."""

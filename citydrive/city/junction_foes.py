@@ -14,11 +14,12 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 from citydrive.city._libsumo import libsumo as ls
-from citydrive.city.drive_graph import TURNAROUNDS
-from citydrive.city.geometry import Connection, RoadGeometry
-from citydrive.city.junction_links import JunctionLinks
-from citydrive.city.snapshot import JunctionFoe, NearbyVehicle
-from citydrive.city.turnaround import LOOK_RANGE
+from citydrive.world import link_states
+from citydrive.world.drive_graph import TURNAROUNDS
+from citydrive.world.geometry import Connection, RoadGeometry
+from citydrive.world.junction_links import JunctionLinks
+from citydrive.world.snapshot import JunctionFoe, NearbyVehicle
+from citydrive.world.turnaround import LOOK_RANGE
 
 FOE_LOOKAHEAD = 50.0
 """Foes are read while the ego is this close to a stop line, or inside a junction [m]."""
@@ -26,10 +27,6 @@ FOE_WALK = 100.0
 """A vehicle is followed along its next links up to this far from the junction [m]."""
 FOE_RADIUS = 100.0
 """Vehicles this close to the junction's centre are candidates [m]."""
-MAJOR_STATES = "MGO"
-"""Link states with priority (`LINK_STATES`): major road, green with priority, no signal."""
-RED_STATES = "rRuU"
-"""Link states that stop the vehicle: red, red-yellow."""
 
 
 class JunctionFoeReader:
@@ -159,15 +156,15 @@ def _bit(bits: str, index: int) -> bool:
 
 def _gives_way(node, index: int, state: str | None, other: int, other_state: str | None) -> bool:
     """True if link `index` (state `state`) must give way to the conflicting link `other`."""
-    if other_state is not None and other_state in RED_STATES:
+    if other_state is not None and other_state in link_states.RED:
         return False
     if _bit(node._prohibits.get(index, ""), other):
         return True
     return (
         state is not None
         and other_state is not None
-        and state not in MAJOR_STATES
-        and other_state in MAJOR_STATES
+        and state not in link_states.PRIORITY
+        and other_state in link_states.PRIORITY
     )
 
 

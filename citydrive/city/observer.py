@@ -11,8 +11,6 @@ import math
 from citydrive.cars.spec import CarSpec
 from citydrive.city._libsumo import libsumo as ls
 from citydrive.city._libsumo import tc
-from citydrive.city.curvature import CurvatureAhead
-from citydrive.city.drivable_area import drivable_area
 from citydrive.city.ego import (
     EgoBridge,
     EgoReading,
@@ -20,12 +18,15 @@ from citydrive.city.ego import (
     heading_from_sumo_angle,
     wrap_angle,
 )
-from citydrive.city.footprint import footprint, footprints_overlap
-from citydrive.city.geometry import DIRECTION_PREFERENCE, LaneInfo, RoadGeometry
-from citydrive.city.junction_events import JunctionTracker, LinkSighting
 from citydrive.city.junction_foes import FOE_LOOKAHEAD, JunctionFoeReader
-from citydrive.city.junction_links import JunctionLinks
-from citydrive.city.snapshot import (
+from citydrive.physics.types import Indicator, VehicleState
+from citydrive.world.curvature import CurvatureAhead
+from citydrive.world.drivable_area import drivable_area
+from citydrive.world.footprint import footprint, footprints_overlap
+from citydrive.world.geometry import DIRECTION_PREFERENCE, LaneInfo, RoadGeometry
+from citydrive.world.junction_events import JunctionTracker, LinkSighting
+from citydrive.world.junction_links import JunctionLinks
+from citydrive.world.snapshot import (
     JunctionFoe,
     Leader,
     NearbyVehicle,
@@ -33,7 +34,6 @@ from citydrive.city.snapshot import (
     NextStop,
     WorldSnapshot,
 )
-from citydrive.physics.types import Indicator, VehicleState
 
 SIGNAL_RADIUS = 150.0
 """Traffic lights within this distance of the ego go into `WorldSnapshot.signals` [m]."""

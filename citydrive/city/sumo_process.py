@@ -15,7 +15,7 @@ from typing import TypeVar
 
 from citydrive.city._libsumo import LIBSUMO_ERRORS, libsumo
 from citydrive.city._sumo_home import sumo_binary
-from citydrive.city.errors import CityError
+from citydrive.world.errors import CityError
 
 STEP_LENGTH = 0.1
 """Simulation step of a lesson [s] (the paper's dt)."""

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from citydrive.city._sumo_home import SUMO_HOME, sumo_tool
-from citydrive.city.errors import CityError
+from citydrive.world.errors import CityError
 
 TRIP_PREFIX = "bg"
 """Id prefix of background vehicles, so they never clash with the ego's id."""

@@ -25,9 +25,9 @@ from pathlib import Path
 import numpy as np
 
 from citydrive.city._sumo_home import SUMO_HOME, sumo_binary
-from citydrive.city.errors import CityError
 from citydrive.city.traffic import _sumo_version
 from citydrive.resources import data_folder
+from citydrive.world.errors import CityError
 
 TOOL_TIMEOUT = 120.0
 """Longest wait for one netgenerate or netconvert call [s]."""

@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 import sys
 
-from citydrive.city.errors import CityError
 from citydrive.cli import (
     accel_command,
     ann_command,
@@ -17,6 +16,7 @@ from citydrive.cli import (
     server_commands,
     view_command,
 )
+from citydrive.world.errors import CityError
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -14,7 +14,6 @@ from typing import Any
 import numpy as np
 
 from citydrive.cars.spec import CarSpec
-from citydrive.city.drive_graph import TURNAROUNDS
 from citydrive.drivers import passing
 from citydrive.drivers.following import emergency, following_speed, path_leader
 from citydrive.drivers.junction_driving import (
@@ -26,8 +25,9 @@ from citydrive.drivers.junction_driving import (
 from citydrive.drivers.misbehaviour import Misbehaviour
 from citydrive.drivers.passing import PassingPlan
 from citydrive.drivers.pedals import PedalWork
-from citydrive.drivers.route_path import RoutePath, RouteProgress
 from citydrive.physics.types import TURN_SIDES, Controls, VehicleState
+from citydrive.world.drive_graph import TURNAROUNDS
+from citydrive.world.route_path import RoutePath, RouteProgress
 
 TIME_GAP = 2.0
 """Gap kept to the vehicle ahead [s]."""

@@ -12,8 +12,6 @@ from typing import Any
 import numpy as np
 
 from citydrive.cars.spec import CarSpec
-from citydrive.city import turnaround
-from citydrive.city.drive_graph import TURNAROUNDS
 from citydrive.drivers.gap_acceptance import (
     CAR_ACCELERATION,
     CLEARING_MARGIN,
@@ -26,7 +24,9 @@ from citydrive.drivers.gap_acceptance import (
     crossing_is_clear,
     time_to_cover,
 )
-from citydrive.drivers.route_path import RoutePath, RouteProgress
+from citydrive.world import link_states, turnaround
+from citydrive.world.drive_graph import TURNAROUNDS
+from citydrive.world.route_path import RoutePath, RouteProgress
 
 COMFORT_DECELERATION = 2.0
 """Planned braking [m/s^2]."""
@@ -61,11 +61,6 @@ JUNCTION_HORIZON = 60.0
 """Stop lines at least this far along the path are planned for [m]."""
 STOP_LINE_PASSED = 1.0
 """Past its stop line by this much a junction no longer slows the car [m]."""
-STOP_STATES = ("r", "u")
-PRIORITY_STATES = ("M", "G", "O")
-"""Link states with the right of way."""
-YIELD_STATES = ("m", "=", "g", "o")
-STOP_SIGN_STATES = ("s", "w")
 
 
 class JunctionDriving:
@@ -109,7 +104,7 @@ class JunctionDriving:
             state = link_state(turn, snapshot)
             if state is None:
                 continue
-            if turn.direction in TURNAROUNDS and state in PRIORITY_STATES:
+            if turn.direction in TURNAROUNDS and state in link_states.PRIORITY:
                 state = "m"  # a car turning round gives way to everyone
             target = min(
                 target, self._stop_line_speed(t, v, snapshot, active, index, distance, state)
@@ -130,16 +125,16 @@ class JunctionDriving:
         if index in self.cleared:
             return math.inf
         distance = to_line - STOP_LINE_MARGIN - v * PREVIEW_TIME
-        if "run_red" in active and state in (*STOP_STATES, "y"):
+        if "run_red" in active and state in (*link_states.RED, *link_states.AMBER):
             return math.inf
-        if "run_amber" in active and state == "y":
+        if "run_amber" in active and state in link_states.AMBER:
             return math.inf
-        if "roll_stop" in active and state in STOP_SIGN_STATES:
+        if "roll_stop" in active and state in link_states.STOP_SIGN:
             state = "m"
-        if state in STOP_STATES:
+        if state in link_states.RED:
             self.amber_go.discard(index)
             return stop_speed(distance)
-        if state == "y":
+        if state in link_states.AMBER:
             if index in self.amber_go:
                 return math.inf
             # a car standing or creeping at the line stops too: only one that cannot stop goes
@@ -150,7 +145,7 @@ class JunctionDriving:
             return math.inf
         self.amber_go.discard(index)
         self.amber_stop.discard(index)
-        if state in STOP_SIGN_STATES:
+        if state in link_states.STOP_SIGN:
             if v < 0.1 and distance < 3.0:
                 since = self.waited_since.setdefault(index, t)
                 patient = t - since < STANDING_PATIENCE
@@ -161,7 +156,7 @@ class JunctionDriving:
                     self.cleared.add(index)
                     return math.inf
             return stop_speed(distance)
-        if state in YIELD_STATES:
+        if state in link_states.GIVE_WAY:
             if "no_yield" in active:
                 return math.inf
             room = to_line - STOP_LINE_MARGIN

@@ -26,12 +26,6 @@ JUNCTION_CLEAR = 30.0
 """No pass that would end closer than this to the next stop line or the route's end [m]."""
 
 
-def passable_road(geometry: Any, edge: str) -> bool:
-    """A road with one lane and a lane the other way beside it: an obstruction on it is
-    passed on the other side."""
-    return len(geometry.edge_lanes(edge)) == 1 and geometry.opposite_edge(edge) is not None
-
-
 class PassingPlan:
     """Whether the car is passing an obstruction, and until where along its route."""
 

@@ -7,8 +7,8 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import NamedTuple
 
-from citydrive.city.set_pieces import AmberOnApproach, PriorityCar, SetPiece, StoppedCar
 from citydrive.lesson.catalogue import find_lesson
+from citydrive.world.set_pieces import AmberOnApproach, PriorityCar, SetPiece, StoppedCar
 
 
 class Demonstration(NamedTuple):

@@ -9,8 +9,8 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
-from citydrive.city.set_pieces import (
-    GREEN,
+from citydrive.world import link_states
+from citydrive.world.set_pieces import (
     HOLD_DISTANCE,
     AmberOnApproach,
     PriorityCar,
@@ -18,7 +18,6 @@ from citydrive.city.set_pieces import (
     StoppedCar,
     amber_follows_green,
 )
-from citydrive.drivers.passing import passable_road
 
 DRILLS = {
     "amber": "the next traffic light turns amber when the car is 3 s from its line",
@@ -77,7 +76,7 @@ def _amber(snapshot: Any, geometry: Any) -> AmberOnApproach:
     signal = snapshot.next_signal
     if signal is None or signal.distance > AMBER_RANGE:
         raise DrillUnavailable(f"no traffic light within {AMBER_RANGE:.0f} m on the route")
-    if signal.distance <= HOLD_DISTANCE and signal.state not in GREEN:
+    if signal.distance <= HOLD_DISTANCE and signal.state not in link_states.GREEN:
         raise DrillUnavailable(f"the light at {signal.tls_id} ahead is not green")
     if signal.distance < (AMBER_TIME_TO_LINE + AMBER_NOTICE) * max(snapshot.ego.speed, 0.0):
         raise DrillUnavailable(f"the light at {signal.tls_id} is too close: ask earlier")
@@ -113,7 +112,7 @@ def _breakdown(snapshot: Any, geometry: Any, route: Sequence[str]) -> StoppedCar
 def _fits(geometry: Any, edge: str, position: float) -> bool:
     """A broken-down car can stand at `position` on `edge` and be passed before the junction."""
     end = geometry.edge_length(edge) - BREAKDOWN_END_MARGIN
-    return passable_road(geometry, edge) and BREAKDOWN_START_MARGIN <= position <= end
+    return geometry.passable(edge) and BREAKDOWN_START_MARGIN <= position <= end
 
 
 def _priority(snapshot: Any, geometry: Any) -> PriorityCar:

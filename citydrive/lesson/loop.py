@@ -13,16 +13,12 @@ import numpy as np
 
 from citydrive.cars import load_car
 from citydrive.cars.spec import CarSpec
-from citydrive.city import City, CityError, RoadGeometry, turnaround
+from citydrive.city import City
 from citydrive.city.director import check_set_piece, check_set_piece_on_route
-from citydrive.city.drive_graph import TURNAROUNDS
 from citydrive.city.ego import CONTEXT_RANGE
-from citydrive.city.set_pieces import describe_set_piece, set_piece_document
 from citydrive.drivers.autopilot import Autopilot
 from citydrive.drivers.base import ControlSource
 from citydrive.drivers.misbehaviour import parse_knob, wrong_turn_route
-from citydrive.drivers.passing import passable_road
-from citydrive.drivers.route_path import RoutePath, RouteProgress, path_turn_radius
 from citydrive.drivers.script import ScriptSource
 from citydrive.lesson.control import DrillRequest, InstructorMessage, LessonControl, Pacer
 from citydrive.lesson.drills import DRILL_SOURCE, DrillUnavailable, plan_drill
@@ -33,6 +29,10 @@ from citydrive.lesson.place_names import place_names
 from citydrive.lesson.records import message_events, tick_record, write_json
 from citydrive.lesson.spec import LessonFileError, LessonSpec
 from citydrive.rules import LessonFacts, RuleBook, judge, load_profile
+from citydrive.world import CityError, RoadGeometry, turnaround
+from citydrive.world.drive_graph import TURNAROUNDS
+from citydrive.world.route_path import RoutePath, RouteProgress, path_turn_radius
+from citydrive.world.set_pieces import describe_set_piece, set_piece_document
 
 STEP = 0.1
 """The loop's tick, the paper's dt [s]."""
@@ -146,7 +146,7 @@ def run_lesson(
     write_json(out_dir / "lesson.json", {**spec.to_document(), "route_edges": route})
     profile = load_profile(spec.profile)
     roads = _route_roads(geometry, route)
-    passable = frozenset(road for road in roads if passable_road(geometry, road))
+    passable = frozenset(road for road in roads if geometry.passable(road))
     places = place_names(geometry, route)
     book = RuleBook(profile, LessonFacts(car.length, car.width, roads, passable, places))
     notices = _network_notices(geometry)

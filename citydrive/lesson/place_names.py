@@ -8,8 +8,8 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from citydrive.city.geometry import RoadGeometry
 from citydrive.rules.places import PlaceNames
+from citydrive.world.geometry import RoadGeometry
 
 COMPASS = ("east", "north-east", "north", "north-west", "west", "south-west", "south", "south-east")
 

@@ -11,16 +11,16 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from citydrive.city.set_pieces import FIELDS as SET_PIECE_FIELDS
-from citydrive.city.set_pieces import (
+from citydrive.drivers.misbehaviour import KNOBS, parse_knob
+from citydrive.files import FileValueError, read_yaml
+from citydrive.lesson.engines import ENGINE_NAMES
+from citydrive.world.set_pieces import FIELDS as SET_PIECE_FIELDS
+from citydrive.world.set_pieces import (
     SetPiece,
     SetPieceError,
     parse_set_piece,
     set_piece_document,
 )
-from citydrive.drivers.misbehaviour import KNOBS, parse_knob
-from citydrive.files import FileValueError, read_yaml
-from citydrive.lesson.engines import ENGINE_NAMES
 
 GEARBOXES = ("manual", "automatic")
 PROFILES = ("uk", "tr")

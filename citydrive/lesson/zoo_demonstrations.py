@@ -18,17 +18,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any, NamedTuple
 
-from citydrive.city.curvature import LOOKAHEAD as CURVE_LOOKAHEAD
-from citydrive.city.set_pieces import (
-    AmberOnApproach,
-    PriorityCar,
-    SetPiece,
-    SlowCar,
-    StoppedCar,
-    amber_follows_green,
-)
 from citydrive.drivers.misbehaviour import parse_knob, wrong_turn_route
-from citydrive.drivers.passing import passable_road
 from citydrive.lesson.careful_run import (
     EARLIEST,
     FAULT_MARGIN,
@@ -42,6 +32,16 @@ from citydrive.lesson.careful_run import (
 from citydrive.lesson.demonstrations import DEMONSTRATIONS
 from citydrive.lesson.spec import LessonSpec, spot_lesson
 from citydrive.rules.control import HesitationRule
+from citydrive.world import link_states
+from citydrive.world.curvature import LOOKAHEAD as CURVE_LOOKAHEAD
+from citydrive.world.set_pieces import (
+    AmberOnApproach,
+    PriorityCar,
+    SetPiece,
+    SlowCar,
+    StoppedCar,
+    amber_follows_green,
+)
 
 KNOB_RULES = {parse_knob(demo.knob).name: demo.rule for demo in DEMONSTRATIONS}
 """Each knob and the rule whose fault it must give."""
@@ -163,7 +163,7 @@ def _wrong_way(careful, geometry):
     yield from (
         _demo(careful, "wrong_way", v)
         for v in careful.clear_edges(geometry, LONG_EDGE)
-        if passable_road(geometry, v.place)
+        if geometry.passable(v.place)
     )
 
 
@@ -271,7 +271,7 @@ def _run_red(careful, geometry):
         # red from the first sight of the line until the car stood at it, no queue ahead:
         # driving on, it meets the red anyway
         for t in (t for t in v.ticks if t["stop"] is not None):
-            if t["stop"][1] not in ("r", "u") or (t["leader_gap"] or 99.0) < QUIET_GAP / 2:
+            if t["stop"][1] not in link_states.RED or (t["leader_gap"] or 99.0) < QUIET_GAP / 2:
                 break
             if t["speed"] < STANDING and t["stop"][0] < 5.0:
                 yield _demo(careful, "run_red", v)

@@ -10,7 +10,6 @@ import dataclasses
 from pathlib import Path
 from typing import Any
 
-from citydrive.city.geometry import RoadGeometry
 from citydrive.lesson.place_names import place_names
 from citydrive.report import formatting
 from citydrive.report.advice import advice
@@ -28,6 +27,7 @@ from citydrive.report.source import LessonSource
 from citydrive.report.trace import Trace, route_progress
 from citydrive.rules import Profile, Violation
 from citydrive.rules.places import PlaceNames
+from citydrive.world.geometry import RoadGeometry
 
 UNKNOWN_CANDIDATE = "unknown"
 """The candidate of a lesson that names none."""

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from citydrive.city.errors import CityError
-from citydrive.city.geometry import RoadGeometry
 from citydrive.resources import data_folder
+from citydrive.world.errors import CityError
+from citydrive.world.geometry import RoadGeometry
 
 
 def network_path(recorded: str | None) -> Path | None:

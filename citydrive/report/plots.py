@@ -20,9 +20,9 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.ticker import FuncFormatter
 
-from citydrive.city.geometry import RoadGeometry
 from citydrive.report.formatting import KMH_PER_MS
 from citydrive.report.trace import Trace
+from citydrive.world.geometry import RoadGeometry
 
 DPI = 100
 """Pixels per inch of every figure."""

@@ -8,12 +8,12 @@ from html import escape
 from pathlib import Path
 from typing import Any
 
-from citydrive.city.set_pieces import SetPieceError, describe_set_piece, parse_set_piece
 from citydrive.report import formatting
 from citydrive.report.html_page import image, page, table
 from citydrive.report.scoring import FAULT_SEVERITIES
 from citydrive.rules import NOT_ASSESSED
 from citydrive.rules.profile import MARKS
+from citydrive.world.set_pieces import SetPieceError, describe_set_piece, parse_set_piece
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 

@@ -12,6 +12,7 @@ from citydrive.rules.base import LessonFacts, Rule
 from citydrive.rules.profile import Profile
 from citydrive.rules.registry import RULE_CLASSES
 from citydrive.rules.violation import Violation
+from citydrive.world import link_states
 
 WARNING_COOL_DOWN = 5.0
 """Advice is given again no sooner than this [s]."""
@@ -84,7 +85,7 @@ class RuleBook:
     def _advice(self, snapshot: Any) -> list[Warning]:
         stop = snapshot.next_stop
         speed = snapshot.ego.speed
-        if stop is None or not stop.tls_id or stop.link_state not in ("r", "u") or speed < 3.0:
+        if stop is None or not stop.tls_id or stop.link_state not in link_states.RED or speed < 3.0:
             return []
         needed = speed * speed / (2 * COMFORT_DECELERATION)
         if stop.distance > RED_AHEAD_MARGIN * needed:

@@ -6,9 +6,7 @@ import math
 from typing import Any
 
 from citydrive.rules.base import Rule, RuleEvent
-
-STOP_SIGN_STATES = ("s", "w")
-YIELD_STATES = ("m", "=", "g", "s", "w", "o")
+from citydrive.world import link_states
 
 
 class StopSignRule(Rule):
@@ -31,14 +29,14 @@ class StopSignRule(Rule):
         stop = snapshot.next_stop
         if (
             stop is not None
-            and stop.link_state in STOP_SIGN_STATES
+            and stop.link_state in link_states.STOP_SIGN
             and stop.distance <= self.STOP_ZONE
         ):
             if stop.junction_id != self._junction:
                 self._junction, self._slowest = stop.junction_id, math.inf
             self._slowest = min(self._slowest, abs(snapshot.ego.speed))
         entry = snapshot.junction_entry
-        if entry is None or entry.link_state not in STOP_SIGN_STATES:
+        if entry is None or entry.link_state not in link_states.STOP_SIGN:
             return []
         slowest = self._slowest if self._junction == entry.junction_id else abs(snapshot.ego.speed)
         self._junction, self._slowest = None, math.inf
@@ -61,7 +59,7 @@ class StopSignRule(Rule):
 
 
 class YieldRule(Rule):
-    """Entering a junction over a link that gives way (`YIELD_STATES`) when a road user
+    """Entering a junction over a link that gives way (`link_states.YIELDING`) when a road user
     with priority over the car's way, on a way that crosses or merges with it and near the
     conflict, began to brake hard only after the car had crossed its stop line: the car made
     it brake. Foes and who gives way to whom come from the snapshot's `junction_foes`."""
@@ -97,7 +95,7 @@ class YieldRule(Rule):
             if vid in previous and dt > 0
         }
         entry = snapshot.junction_entry
-        if entry is not None and entry.link_state in YIELD_STATES:
+        if entry is not None and entry.link_state in link_states.YIELDING:
             already = frozenset(v for v, d in braking.items() if d > self.FOE_DECELERATION)
             self._watch, self._foes = (snapshot, snapshot.t + self.WATCH_TIME, already), {}
         if self._watch is None:

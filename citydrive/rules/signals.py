@@ -5,9 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from citydrive.rules.base import Rule, RuleEvent
-
-RED_STATES = ("r", "R", "u", "U")
-AMBER_STATES = ("y", "Y")
+from citydrive.world import link_states
 
 
 class RedLightRule(Rule):
@@ -28,7 +26,7 @@ class RedLightRule(Rule):
 
     def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
         entry = snapshot.junction_entry
-        if entry is not None and entry.tls_id and entry.link_state in RED_STATES:
+        if entry is not None and entry.tls_id and entry.link_state in link_states.RED:
             self._armed = (snapshot, snapshot.ego.odometer)
         if self._armed is None:
             return []
@@ -82,7 +80,7 @@ class RedLightRule(Rule):
         states = snapshot.signals.get(entry.tls_id) if snapshot.signals else None
         if states is None or not 0 <= index < len(states):
             return True
-        return states[index] in RED_STATES
+        return states[index] in link_states.RED
 
 
 class AmberRule(Rule):
@@ -104,13 +102,13 @@ class AmberRule(Rule):
     def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
         stop = snapshot.next_stop
         if stop is not None and stop.tls_id:
-            if stop.link_state in AMBER_STATES:
+            if stop.link_state in link_states.AMBER:
                 if self._onset is None or self._onset[0] != stop.junction_id:
                     self._onset = (stop.junction_id, stop.distance, max(snapshot.ego.speed, 0.0))
             else:
                 self._onset = None
         entry = snapshot.junction_entry
-        if entry is None or entry.link_state not in AMBER_STATES or self._onset is None:
+        if entry is None or entry.link_state not in link_states.AMBER or self._onset is None:
             return []
         junction, distance, speed = self._onset
         self._onset = None

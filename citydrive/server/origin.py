@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from citydrive.city import routes
+from citydrive.world import routes
 
 START_OFFSET = routes.START_OFFSET
 """Distance from the start of the route's first lane to the ego's rear bumper at the start
@@ -17,7 +17,7 @@ def start_pose(info: Any) -> tuple[float, float, float]:
 
     Taken from `info.start_pose` when the lesson hands one over; otherwise worked out from
     the route and the road geometry the way the city places the car
-    (`citydrive.city.routes.start_pose`).
+    (`citydrive.world.routes.start_pose`).
     """
     given = getattr(info, "start_pose", None)
     if given is not None:

@@ -11,10 +11,10 @@ from pathlib import Path
 from typing import Any
 
 from citydrive.cars import load_car
-from citydrive.city.geometry import RoadGeometry
 from citydrive.lesson.control import InstructorMessage
 from citydrive.lesson.listeners import LessonInfo
 from citydrive.resources import data_folder
+from citydrive.world.geometry import RoadGeometry
 
 
 class RemoteControl:

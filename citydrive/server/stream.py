@@ -15,12 +15,12 @@ from collections.abc import Iterator
 from typing import Any
 
 from citydrive.cars.spec import RPM_TO_RAD_PER_S
-from citydrive.city.snapshot import Leader, NearbyVehicle, NextSignal, WorldSnapshot
 from citydrive.lesson.control import InstructorMessage
 from citydrive.lesson.listeners import TickReport
 from citydrive.physics.types import Controls, VehicleState
 from citydrive.rules import Violation, Warning
 from citydrive.server.protocol import JSON, MAX_LINE, PAPER, VERSION
+from citydrive.world.snapshot import Leader, NearbyVehicle, NextSignal, WorldSnapshot
 
 MAX_SERVER_LINE = 1 << 20
 """Longest line accepted from the server [bytes]."""

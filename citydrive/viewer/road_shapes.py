@@ -9,6 +9,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from citydrive.world import link_states
+
 LINE_WIDTH = 0.12
 """Lane and edge lines [m]."""
 EDGE_LINE_INSET = 0.25
@@ -23,7 +25,6 @@ GIVE_WAY_DASH = (0.6, 0.3)
 """[m]"""
 MAX_MITER = 2.0
 """Offsets at sharp corners grow at most this much [-]."""
-STOP_STATES = frozenset("sw")
 """Link states with a solid stop line (stop sign, all-way stop); signals have one too."""
 GIVE_WAY_STATES = frozenset("m=oO")
 """Link states with a dashed give-way line."""
@@ -188,7 +189,7 @@ def _stop_line(geometry, lane) -> list[StaticShape]:
     normal = np.array([-direction[1], direction[0]])
     half = lane.getWidth() / 2
     across = np.array([end - normal * half, end + normal * half])
-    if signalled or states & STOP_STATES:
+    if signalled or states & link_states.STOP_SIGN:
         return [StaticShape("stop_line", _across(across, direction, STOP_LINE_WIDTH))]
     if states & GIVE_WAY_STATES:
         return [

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from citydrive.cars import load_car
-from citydrive.city import City, CityError, RoadGeometry, WorldSnapshot
+from citydrive.city import City
 from citydrive.city._libsumo import libsumo
 from citydrive.city.ego import (
     EGO_TYPE_ID,
@@ -19,8 +19,9 @@ from citydrive.city.ego import (
     signal_bits,
     sumo_angle,
 )
-from citydrive.city.routes import CentreLine
 from citydrive.physics.types import VehicleState
+from citydrive.world import CityError, RoadGeometry, WorldSnapshot
+from citydrive.world.route_path import RoutePath
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 NET_FILE = REPO_ROOT / "networks" / "artificial-city" / "artificial-city.net.xml"
@@ -52,13 +53,13 @@ def make_city(geometry, tmp_path) -> Iterator:
     assert not libsumo.isLoaded()
 
 
-def state_on(line: CentreLine, distance: float, speed: float) -> VehicleState:
+def state_on(line: RoutePath, distance: float, speed: float) -> VehicleState:
     pose = line.pose_at(distance)
     return VehicleState(x=pose.x, y=pose.y, heading=pose.heading, speed=speed)
 
 
 def drive(
-    city: City, line: CentreLine, start: float, stop: float, speed: float, indicator: str = "off"
+    city: City, line: RoutePath, start: float, stop: float, speed: float, indicator: str = "off"
 ) -> Iterator[WorldSnapshot]:
     """Tick along `line` from `start` to `stop` [m] of centre distance at a constant speed."""
     distance = start
@@ -84,7 +85,7 @@ def test_ego_is_a_sumo_vehicle_where_the_engine_puts_it(make_city):
     city = make_city(FIRST_DRIVE)
     start = city.start_pose()
     city.start()
-    line = city.geometry.centre_line(FIRST_DRIVE)
+    line = RoutePath(city.geometry, FIRST_DRIVE)
     first_lane = city.geometry.lane("J4_J1_0")
     assert (start.x, start.y) == pytest.approx(line.pose_at(5.0 + CAR.length / 2)[:2])
     snapshots = list(drive(city, line, 5.0 + CAR.length / 2, 150.0, speed=8.0))
@@ -113,7 +114,7 @@ def test_ego_is_a_sumo_vehicle_where_the_engine_puts_it(make_city):
 def test_lateral_offset_and_off_road(make_city):
     city = make_city(FIRST_DRIVE)
     city.start()
-    line = city.geometry.centre_line(FIRST_DRIVE)
+    line = RoutePath(city.geometry, FIRST_DRIVE)
     pose = line.pose_at(60.0)  # northbound on J4_J1: left is west (-x)
     snapshot = city.tick(VehicleState(x=pose.x - 1.0, y=pose.y, heading=pose.heading, speed=5.0))
     assert snapshot.lane_id == "J4_J1_0"
@@ -131,7 +132,7 @@ def test_lateral_offset_and_off_road(make_city):
 def test_signals_and_stops_route_reports_stop_lines_and_movements(make_city):
     city = make_city(SIGNALS_AND_STOPS)
     city.start()
-    line = city.geometry.centre_line(SIGNALS_AND_STOPS)
+    line = RoutePath(city.geometry, SIGNALS_AND_STOPS)
     stops: dict[str, set[str]] = {}
     distances: dict[str, list[float]] = {}
     entries, exits = [], []
@@ -174,7 +175,7 @@ def test_signals_and_stops_route_reports_stop_lines_and_movements(make_city):
 def test_leaving_the_lesson_route_keeps_a_route_and_reports_the_real_turn(make_city):
     city = make_city(FIRST_DRIVE)  # turns right at J1
     city.start()
-    line = city.geometry.centre_line(["J4_J1", "J1_J3", "J3_J8"])  # the learner turns left
+    line = RoutePath(city.geometry, ["J4_J1", "J1_J3", "J3_J8"])  # the learner turns left
     snapshots = list(drive(city, line, 5.0 + CAR.length / 2, 700.0, speed=10.0, indicator="left"))
     exit_ = next(s.junction_exit for s in snapshots if s.junction_exit)
     assert (exit_.junction_id, exit_.from_lane, exit_.to_lane) == ("J1", "J4_J1_0", "J1_J3_0")
@@ -264,7 +265,7 @@ def test_leader_is_ahead_in_the_direction_the_ego_really_drives(make_city):
 def test_indicator_is_sent_every_tick(make_city):
     city = make_city(MAIN_AVENUE_EAST)
     city.start()
-    line = city.geometry.centre_line(MAIN_AVENUE_EAST)
+    line = RoutePath(city.geometry, MAIN_AVENUE_EAST)
     for indicator, bits in (("left", 0b10), ("right", 0b01), ("hazard", 0b111), ("off", 0)):
         city.tick(state_on(line, 20.0, 0.0), indicator)
         assert libsumo.vehicle.getSignals("ego") & 0b111 == bits

@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from citydrive.city import CityError, RoadGeometry
-from citydrive.city.routes import CentreLine
+from citydrive.world import CityError, RoadGeometry
+from citydrive.world.route_path import RoutePath
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 NET_FILE = REPO_ROOT / "networks" / "artificial-city" / "artificial-city.net.xml"
@@ -117,8 +117,8 @@ def test_route_of_length_is_long_enough_drivable_and_reproducible(geometry):
 
 
 def test_centre_line_follows_the_route_through_junctions(geometry):
-    line = geometry.centre_line(SIGNALS_AND_STOPS)
-    assert isinstance(line, CentreLine)
+    line = RoutePath(geometry, SIGNALS_AND_STOPS)
+    assert isinstance(line, RoutePath)
     assert geometry.route_length(SIGNALS_AND_STOPS) < line.length < 3500
     start = line.pose_at(0.0)
     assert (start.x, start.y) == pytest.approx(geometry.lane("J17_J14_0").shape[0])

@@ -10,10 +10,11 @@ import numpy as np
 import pytest
 
 from citydrive.cars import load_car
-from citydrive.city import City, RoadGeometry
+from citydrive.city import City
 from citydrive.city._libsumo import libsumo
 from citydrive.city._sumo_home import sumo_binary
 from citydrive.physics.types import VehicleState
+from citydrive.world import RoadGeometry
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 CITY_NET = REPO_ROOT / "networks" / "artificial-city" / "artificial-city.net.xml"

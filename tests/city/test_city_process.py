@@ -6,9 +6,10 @@ from pathlib import Path
 
 import pytest
 
-from citydrive.city import CityError, SumoProcess, TrafficSpec, traffic_file
+from citydrive.city import SumoProcess, TrafficSpec, traffic_file
 from citydrive.city._libsumo import libsumo
 from citydrive.city.city import bare_run
+from citydrive.world import CityError
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 NET_FILE = REPO_ROOT / "networks" / "artificial-city" / "artificial-city.net.xml"

@@ -12,12 +12,18 @@ from pathlib import Path
 
 import pytest
 
-from citydrive.city import RoadGeometry
 from citydrive.city._sumo_home import sumo_binary
-from citydrive.city.curvature import MAX_SWEEP, WHEELBASE, CurvatureAhead, polyline_curvature, sweep
-from citydrive.city.drivable_area import MAX_DISTANCE, DrivableArea, drivable_area
-from citydrive.city.footprint import footprint
-from citydrive.city.junction_links import JunctionLinks
+from citydrive.world import RoadGeometry
+from citydrive.world.curvature import (
+    MAX_SWEEP,
+    WHEELBASE,
+    CurvatureAhead,
+    polyline_curvature,
+    sweep,
+)
+from citydrive.world.drivable_area import MAX_DISTANCE, DrivableArea, drivable_area
+from citydrive.world.footprint import footprint
+from citydrive.world.junction_links import JunctionLinks
 
 LENGTH, WIDTH = 4.4, 1.8
 """The car [m]."""

@@ -11,11 +11,12 @@ from pathlib import Path
 import pytest
 
 from citydrive.cars import load_car
-from citydrive.city import City, RoadGeometry
+from citydrive.city import City
 from citydrive.city._libsumo import libsumo
 from citydrive.lesson.catalogue import find_lesson
 from citydrive.physics.types import VehicleState
 from citydrive.rules.lane_rules import OffRoadRule
+from citydrive.world import RoadGeometry
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 NET_FILE = REPO_ROOT / "networks" / "artificial-city" / "artificial-city.net.xml"

@@ -11,13 +11,13 @@ import numpy as np
 import pytest
 
 from citydrive.cars import load_car
-from citydrive.city import CityError, RoadGeometry
-from citydrive.city.drive_graph import TURNAROUNDS, turn_angle
-from citydrive.city.routes import MIN_END_EDGE, MIN_START_EDGE, plan_lanes, start_pose
 from citydrive.city.sumo_process import sumo_binary
 from citydrive.city.traffic import without_departures_from
-from citydrive.drivers.route_path import RoutePath, path_turn_radius
 from citydrive.lesson.loop import _network_notices
+from citydrive.world import CityError, RoadGeometry
+from citydrive.world.drive_graph import TURNAROUNDS, turn_angle
+from citydrive.world.route_path import RoutePath, path_turn_radius
+from citydrive.world.routes import MIN_END_EDGE, MIN_START_EDGE, plan_lanes, start_pose
 
 
 def _netgenerate(tmp_path, name: str, *options: str):

@@ -13,8 +13,14 @@ import pytest
 import yaml
 
 from citydrive.cars import load_car
-from citydrive.city import City, CityError
-from citydrive.city.set_pieces import (
+from citydrive.city import City
+from citydrive.cli.main import main
+from citydrive.lesson.catalogue import find_lesson, lesson_files
+from citydrive.lesson.log import read_log
+from citydrive.lesson.loop import run_lesson
+from citydrive.lesson.spec import LessonFileError, load_lesson
+from citydrive.world import CityError
+from citydrive.world.set_pieces import (
     AmberOnApproach,
     PriorityCar,
     SetPieceError,
@@ -24,11 +30,6 @@ from citydrive.city.set_pieces import (
     parse_set_piece,
     set_piece_document,
 )
-from citydrive.cli.main import main
-from citydrive.lesson.catalogue import find_lesson, lesson_files
-from citydrive.lesson.log import read_log
-from citydrive.lesson.loop import run_lesson
-from citydrive.lesson.spec import LessonFileError, load_lesson
 
 NET_FILE = Path(__file__).resolve().parents[2] / "networks/artificial-city/artificial-city.net.xml"
 PIECES = [

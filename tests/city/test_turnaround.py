@@ -10,18 +10,18 @@ import numpy as np
 import pytest
 
 from citydrive.cars import load_car
-from citydrive.city import CityError, RoadGeometry
-from citydrive.city.drivable_area import drivable_area
-from citydrive.city.routes import check_route
-from citydrive.city.turnaround import (
+from citydrive.city.zoo import ZOO, build_network
+from citydrive.resources import data_folder
+from citydrive.world import CityError, RoadGeometry
+from citydrive.world.drivable_area import drivable_area
+from citydrive.world.routes import check_route
+from citydrive.world.turnaround import (
     FIT_MARGIN,
     dubins_paths,
     turnaround_links,
     turnaround_path,
     uturn_radius,
 )
-from citydrive.city.zoo import ZOO, build_network
-from citydrive.resources import data_folder
 
 U_TURN = ["A0A1", "A1B1", "B1A1", "A1A2", "A2A3"]
 """Up the grid's west side, right into the first block, round at junction B1, back and on

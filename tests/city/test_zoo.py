@@ -8,8 +8,8 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from citydrive.city import CityError, RoadGeometry
 from citydrive.city.zoo import ZOO, Tool, ZooBuildError, ZooNetwork, build_network, build_zoo
+from citydrive.world import CityError, RoadGeometry
 
 CHECKED = ("grid-turnarounds", "roundabouts", "sidewalks-bikelanes", "short-edge-clusters")
 

@@ -12,17 +12,17 @@ import numpy as np
 import pytest
 
 from citydrive.cars import load_car
-from citydrive.city import RoadGeometry
-from citydrive.city.snapshot import NearbyVehicle
 from citydrive.drivers.autopilot import TAILGATE_GAP, TAILGATE_TIME_GAP, Autopilot
 from citydrive.drivers.following import following_speed
 from citydrive.drivers.misbehaviour import Misbehaviour, parse_knob
-from citydrive.drivers.route_path import RoutePath, path_turn_radius
 from citydrive.drivers.script import ScriptFileError, ScriptSource
 from citydrive.lesson.catalogue import find_lesson
 from citydrive.lesson.log import read_log
 from citydrive.lesson.loop import run_lesson
 from citydrive.physics import VehicleState
+from citydrive.world import RoadGeometry
+from citydrive.world.route_path import RoutePath, path_turn_radius
+from citydrive.world.snapshot import NearbyVehicle
 
 
 def test_script_holds_each_entry_until_the_next():

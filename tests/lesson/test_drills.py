@@ -12,8 +12,6 @@ from types import SimpleNamespace
 
 import pytest
 
-from citydrive.city import RoadGeometry
-from citydrive.city.set_pieces import AmberOnApproach, PriorityCar, StoppedCar
 from citydrive.lesson.catalogue import find_lesson
 from citydrive.lesson.control import DrillRequest, LessonControl
 from citydrive.lesson.drills import (
@@ -29,6 +27,8 @@ from citydrive.lesson.log import read_log
 from citydrive.lesson.loop import run_lesson
 from citydrive.server.console import parse_input
 from citydrive.server.protocol import LineError, parse_client_line
+from citydrive.world import RoadGeometry
+from citydrive.world.set_pieces import AmberOnApproach, PriorityCar, StoppedCar
 
 NET_FILE = Path(__file__).resolve().parents[2] / "networks/artificial-city/artificial-city.net.xml"
 ROUTE = ("J17_J14", "J14_J11", "J11_J6", "J6_J5", "J5_J10", "J10_J11")

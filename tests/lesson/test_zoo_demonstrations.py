@@ -10,8 +10,6 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from citydrive.city import RoadGeometry
-from citydrive.city.set_pieces import SlowCar
 from citydrive.city.zoo import ZOO, build_network
 from citydrive.lesson.careful_run import CarefulRun, longest
 from citydrive.lesson.loop import run_lesson
@@ -23,6 +21,8 @@ from citydrive.lesson.zoo_demonstrations import (
     NoPlace,
     plan_demonstration,
 )
+from citydrive.world import RoadGeometry
+from citydrive.world.set_pieces import SlowCar
 
 ROUTE = ("A", "B", "C", "D")
 

@@ -58,7 +58,7 @@ def test_a_u_turn_the_lesson_asks_for_is_made_at_walking_speed_with_the_indicato
     until the car is round, no faster than a brisk walk, no fault, route completed."""
     from dataclasses import replace
 
-    from citydrive.city.turnaround import SPEED
+    from citydrive.world.turnaround import SPEED
 
     net = build_network(next(r for r in ZOO if r.name == "grid-turnarounds"), tmp_path / "net")
     edges = ("A0A1", "A1B1", "B1A1", "A1A2", "A2A3")

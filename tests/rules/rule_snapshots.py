@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from citydrive.city.snapshot import (
+from citydrive.physics import Controls, VehicleState
+from citydrive.world.snapshot import (
     JunctionEntry,
     JunctionExit,
     JunctionFoe,
@@ -13,7 +14,6 @@ from citydrive.city.snapshot import (
     NextStop,
     WorldSnapshot,
 )
-from citydrive.physics import Controls, VehicleState
 
 FACTS_LENGTH = 4.4
 

@@ -10,7 +10,6 @@ import math
 import pytest
 from rule_snapshots import drive, entry, foe, in_junction, leader, snap, stop, vehicle
 
-from citydrive.city.snapshot import JunctionExit
 from citydrive.physics import Controls
 from citydrive.rules.base import LessonFacts
 from citydrive.rules.collision import CollisionRule
@@ -21,6 +20,7 @@ from citydrive.rules.places import PlaceNames
 from citydrive.rules.signalling import IndicatorRule
 from citydrive.rules.signals import RedLightRule
 from citydrive.rules.speeding import SpeedingRule
+from citydrive.world.snapshot import JunctionExit
 
 NAMES = PlaceNames({"E": "Elm Street"}, {"J7": "the junction of Elm Street and Oak Lane"})
 FACTS = LessonFacts(car_length=4.4, car_width=1.7, route_edges=("E", "F"), places=NAMES)

@@ -138,8 +138,8 @@ def test_the_validator_finds_faults():
 def test_start_pose_is_where_the_city_puts_the_car():
     from citydrive.cars import load_car
     from citydrive.city.city import City
-    from citydrive.city.geometry import RoadGeometry
     from citydrive.lesson.catalogue import find_lesson
+    from citydrive.world.geometry import RoadGeometry
 
     spec = find_lesson("first-drive")
     car = load_car(spec.car)

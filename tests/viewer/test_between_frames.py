@@ -9,7 +9,6 @@ import time
 
 import pytest
 
-from citydrive.city.snapshot import NearbyVehicle
 from citydrive.lesson.catalogue import find_lesson
 from citydrive.lesson.control import Pacer
 from citydrive.lesson.loop import run_lesson
@@ -18,6 +17,7 @@ from citydrive.viewer.frame import ViewFrame
 from citydrive.viewer.listener import ViewerListener
 from citydrive.viewer.motion import MAX_AHEAD, frame_ahead
 from citydrive.viewer.window import Window
+from citydrive.world.snapshot import NearbyVehicle
 
 SNAPSHOT = dataclasses.make_dataclass("Snapshot", [("nearby", tuple)], frozen=True)
 """The one field of a `WorldSnapshot` the motion touches."""

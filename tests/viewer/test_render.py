@@ -10,7 +10,6 @@ from dataclasses import replace
 import pygame
 import pytest
 
-from citydrive.city.snapshot import NearbyVehicle
 from citydrive.physics.types import VehicleState
 from citydrive.viewer import palette
 from citydrive.viewer.frame import ViewFrame
@@ -19,6 +18,7 @@ from citydrive.viewer.hud_state import BANNER_FADE, BANNER_TIME, BannerTracker
 from citydrive.viewer.scene import SceneRenderer
 from citydrive.viewer.signals import lamp_colour
 from citydrive.viewer.vehicles import body_colour
+from citydrive.world.snapshot import NearbyVehicle
 
 SIZE = (800, 600)
 
@@ -103,7 +103,7 @@ def test_signal_lamps_take_the_colour_of_their_links_state(renderer, geometry):
 
 def replace_signals(renderer, geometry, signals):
     """A hand-built snapshot off the road with these signal states."""
-    from citydrive.city.snapshot import WorldSnapshot
+    from citydrive.world.snapshot import WorldSnapshot
 
     return WorldSnapshot(
         t=0.0,

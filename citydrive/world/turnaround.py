@@ -18,13 +18,13 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from citydrive.city.drivable_area import drivable_area
-from citydrive.city.drive_graph import TURNAROUNDS
-from citydrive.city.errors import CityError
+from citydrive.world.drivable_area import drivable_area
+from citydrive.world.drive_graph import TURNAROUNDS
+from citydrive.world.errors import CityError
 
 if TYPE_CHECKING:
     from citydrive.cars.spec import CarSpec
-    from citydrive.city.geometry import Connection, RoadGeometry
+    from citydrive.world.geometry import Connection, RoadGeometry
 
 RADIUS_MARGIN = 1.15
 """A U-turn's curves over the car's turning circle at the rear axle [-]: at walking speed

@@ -13,12 +13,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from citydrive.cars.spec import CarSpec
-from citydrive.city import turnaround
-from citydrive.city.drive_graph import TURNAROUNDS
-from citydrive.city.errors import CityError
-from citydrive.city.geometry import Connection, RoadGeometry
-from citydrive.city.routes import plan_lanes, via_lanes
-from citydrive.drivers.passing import passable_road
+from citydrive.world import turnaround
+from citydrive.world.drive_graph import TURNAROUNDS
+from citydrive.world.errors import CityError
+from citydrive.world.geometry import Connection, RoadGeometry
+from citydrive.world.pose import Pose
+from citydrive.world.routes import plan_lanes, via_lanes
 
 POINT_SPACING = 1.0
 """Distance between path points [m]."""
@@ -174,7 +174,7 @@ class RoutePath:
         """Speed at each point that keeps cornering comfortable [m/s]."""
         self.first_lane = plan[0].entry_lane
         self.last_lane = plan[-1].exit_lane
-        self.passable = frozenset(edge for edge in self.edges if passable_road(geometry, edge))
+        self.passable = frozenset(edge for edge in self.edges if geometry.passable(edge))
         """Route edges with one lane and a lane the other way beside it, where a standing
         obstruction is passed on the other side of the road."""
 
@@ -187,6 +187,18 @@ class RoutePath:
         if np.hypot(*(self.points[index] - (x, y))) > 15.0:
             index = int(np.argmin(np.hypot(self.points[:, 0] - x, self.points[:, 1] - y)))
         return index
+
+    def pose_at(self, distance: float) -> Pose:
+        """The point `distance` [m] along the path (clamped), between its two nearest
+        points, and the path's heading there."""
+        along = min(max(distance, 0.0), self.length)
+        i = int(np.searchsorted(self.distance, along, side="right")) - 1
+        i = min(max(i, 0), len(self.points) - 2)
+        a, b = self.points[i], self.points[i + 1]
+        span = float(self.distance[i + 1] - self.distance[i])
+        share = 0.0 if span <= 0.0 else (along - float(self.distance[i])) / span
+        x, y = a + share * (b - a)
+        return Pose(float(x), float(y), math.atan2(b[1] - a[1], b[0] - a[0]))
 
     def point_at(self, distance: float, left_offset: float = 0.0) -> np.ndarray:
         """The path point `distance` [m] from the start (clamped to the path), moved

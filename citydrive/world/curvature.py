@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from citydrive.city.geometry import RoadGeometry
+    from citydrive.world.geometry import RoadGeometry
 
 WINDOW = 10.0
 """Arc length the turning angles are summed over [m]."""

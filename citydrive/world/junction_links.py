@@ -8,8 +8,8 @@ is the higher of the limits of the road the car came from and the road it goes i
 
 from __future__ import annotations
 
-from citydrive.city.errors import CityError
-from citydrive.city.geometry import Connection, RoadGeometry
+from citydrive.world.errors import CityError
+from citydrive.world.geometry import Connection, RoadGeometry
 
 MAX_CHAIN = 8
 """No link runs through more internal lanes than this (a guard against loops) [-]."""

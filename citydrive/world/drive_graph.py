@@ -9,7 +9,7 @@ import math
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from citydrive.city.geometry import Connection, RoadGeometry
+    from citydrive.world.geometry import Connection, RoadGeometry
 
 PASSENGER = "passenger"
 """The SUMO vehicle class routes are made for."""

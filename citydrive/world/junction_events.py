@@ -13,8 +13,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import NamedTuple
 
-from citydrive.city.geometry import Connection, LaneInfo, RoadGeometry
-from citydrive.city.snapshot import JunctionEntry, JunctionExit
+from citydrive.world.geometry import Connection, LaneInfo, RoadGeometry
+from citydrive.world.snapshot import JunctionEntry, JunctionExit
 
 OFF_ROAD_ENTRY_DISTANCE = 15.0
 """A car that leaves its lane this close to the stop line [m] and is then inside the

@@ -1,6 +1,6 @@
 """Routes a passenger car may and can drive, on any SUMO network (over the `drive_graph`):
 checking, shortest routes, random routes of a given length, the lanes a car takes along a
-route, where it starts, and the centre line it follows.
+route and where it starts (the line it drives is `route_path.RoutePath`).
 
 Works on any SUMO network through `RoadGeometry`; the random routes come from a seeded numpy
 `Generator`, so the same seed gives the same route. Random routes stay inside the network's
@@ -10,27 +10,21 @@ that only a turnaround would leave.
 
 from __future__ import annotations
 
-import bisect
 import itertools
-import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from citydrive.city.drive_graph import TURNAROUNDS, drivable_links
-from citydrive.city.errors import CityError
-from citydrive.city.pose import Pose
-from citydrive.city.turnaround import turnaround_links, turnaround_path
+from citydrive.world.drive_graph import TURNAROUNDS, drivable_links
+from citydrive.world.errors import CityError
+from citydrive.world.pose import Pose
+from citydrive.world.turnaround import turnaround_links, turnaround_path
 
 if TYPE_CHECKING:
     from citydrive.cars.spec import CarSpec
-    from citydrive.city.geometry import Connection, RoadGeometry
-
-LANE_CHANGE_SPAN = (0.3, 0.7)
-"""Where along an edge a centre line moves over to the lane the next turn needs, as
-fractions of the edge's length."""
+    from citydrive.world.geometry import Connection, RoadGeometry
 
 MIN_START_EDGE = 25.0
 """A drawn route starts on an edge at least this long, so the car stands wholly on it,
@@ -242,70 +236,3 @@ def via_lanes(geometry: RoadGeometry, link: Connection) -> list[str]:
             break
         lane = following[0].getViaLaneID() or None
     return chain
-
-
-class CentreLine:
-    """The line a car's centre follows along a route: lane centre lines joined through the
-    junction interiors, moving over a lane where the next turn needs another one.
-
-    Args:
-        geometry: the network.
-        edges: a drivable route (see `check_route`).
-    """
-
-    def __init__(self, geometry: RoadGeometry, edges: Sequence[str]):
-        check_route(geometry, edges)
-        self.geometry = geometry
-        self.edges = tuple(edges)
-        points = _route_points(geometry, plan_lanes(geometry, self.edges))
-        self.points = points
-        """Vertices of the line, (n, 2) [m]."""
-        steps = np.hypot(*np.diff(points, axis=0).T)
-        self._cumulative = np.concatenate(([0.0], np.cumsum(steps))).tolist()
-        self._vertices = [(float(x), float(y)) for x, y in points]
-
-    @property
-    def length(self) -> float:
-        """[m]"""
-        return self._cumulative[-1]
-
-    def pose_at(self, distance: float) -> Pose:
-        """The point `distance` [m] along the line (clamped) and the line's heading there."""
-        cumulative = self._cumulative
-        s = min(max(distance, 0.0), cumulative[-1])
-        i = min(max(bisect.bisect_right(cumulative, s) - 1, 0), len(cumulative) - 2)
-        (x0, y0), (x1, y1) = self._vertices[i], self._vertices[i + 1]
-        segment = cumulative[i + 1] - cumulative[i]
-        f = 0.0 if segment <= 0.0 else (s - cumulative[i]) / segment
-        return Pose(x0 + f * (x1 - x0), y0 + f * (y1 - y0), math.atan2(y1 - y0, x1 - x0))
-
-
-def _route_points(geometry: RoadGeometry, plan: Sequence[LaneStep]) -> np.ndarray:
-    points: list[tuple[float, float]] = []
-    for step in plan:
-        if step.entry_lane == step.exit_lane:
-            points.extend(geometry.lane(step.exit_lane).shape)
-        else:
-            length = geometry.lane(step.exit_lane).length
-            start, end = (f * length for f in LANE_CHANGE_SPAN)
-            points.extend(_vertices_between(geometry, step.entry_lane, -math.inf, start))
-            points.append(geometry.lane_pose(step.entry_lane, start)[:2])
-            points.append(geometry.lane_pose(step.exit_lane, end)[:2])
-            points.extend(_vertices_between(geometry, step.exit_lane, end, math.inf))
-        if step.link is not None:
-            for via in via_lanes(geometry, step.link):
-                points.extend(geometry.lane(via).shape)
-    unique = [points[0]]
-    for p in points[1:]:
-        if math.hypot(p[0] - unique[-1][0], p[1] - unique[-1][1]) > 1e-6:
-            unique.append(p)
-    return np.array(unique, dtype=float)
-
-
-def _vertices_between(
-    geometry: RoadGeometry, lane_id: str, start: float, end: float
-) -> list[tuple[float, float]]:
-    """Vertices of a lane's shape whose lane position lies strictly between two [m]."""
-    shape = geometry.lane(lane_id).shape
-    positions = geometry.vertex_positions(lane_id)
-    return [p for p, s in zip(shape, positions, strict=True) if start < s < end]

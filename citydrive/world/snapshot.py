@@ -12,12 +12,6 @@ from dataclasses import dataclass, field
 
 from citydrive.physics.types import VehicleState
 
-LINK_STATES = "rRuUyYGgsoOMm=wZ"
-"""SUMO link states: `r`/`R` red, `u`/`U` red-yellow, `y`/`Y` yellow, `G` green with
-priority, `g` green without (yield), `s` stop sign (green after a full stop), `o`/`O` signal
-off (blinking / no signal, yield), `M` major road, `m` minor road (yield), `=` equal rank
-(right before left), `w` all-way stop, `Z` zipper."""
-
 LINK_DIRECTIONS = "slrLRtT"
 """SUMO link directions: `s` straight, `l`/`r` left/right, `L`/`R` partly left/right,
 `t` turnaround (`T` for left-hand traffic)."""
@@ -35,7 +29,7 @@ class NextStop:
     """From the ego's front bumper to the stop line along the lane [m]."""
     junction_id: str
     link_state: str
-    """Current state of the link the ego will use (one of `LINK_STATES`)."""
+    """Current state of the link the ego will use (a letter of `link_states.ALL`)."""
     tls_id: str | None
     """The traffic light controlling the link, None if there is none."""
     direction: str
@@ -121,7 +115,7 @@ class JunctionFoe:
     foe_distance: float
     """From the foe's front bumper to its stop line at the junction [m]; negative inside."""
     link_state: str | None
-    """Current state of the foe's link (one of `LINK_STATES`), None if unknown."""
+    """Current state of the foe's link (a letter of `link_states.ALL`), None if unknown."""
 
 
 @dataclass(frozen=True, slots=True)

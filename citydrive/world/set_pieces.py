@@ -14,11 +14,10 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from citydrive.world import link_states
+
 HOLD_DISTANCE = 150.0
 """An amber set piece holds its signal green for the learner from this far off [m]."""
-GREEN = ("G", "g")
-AMBER = ("y", "Y")
-"""Signal states of a link (SUMO's characters)."""
 
 
 @dataclass(frozen=True)
@@ -230,5 +229,6 @@ def amber_follows_green(states: Sequence[str], link: int) -> bool:
     somewhere (the last phase runs on into the first)."""
     count = len(states)
     return any(
-        states[i][link] in GREEN and states[(i + 1) % count][link] in AMBER for i in range(count)
+        states[i][link] in link_states.GREEN and states[(i + 1) % count][link] in link_states.AMBER
+        for i in range(count)
     )

@@ -20,11 +20,11 @@ import weakref
 from collections.abc import Iterable, Sequence
 from typing import TYPE_CHECKING
 
-from citydrive.city.curvature import bend_sweeps
-from citydrive.city.drive_graph import PASSENGER
+from citydrive.world.curvature import bend_sweeps
+from citydrive.world.drive_graph import PASSENGER
 
 if TYPE_CHECKING:
-    from citydrive.city.geometry import RoadGeometry
+    from citydrive.world.geometry import RoadGeometry
 
 CELL_SIZE = 10.0
 """Side of a grid cell [m]."""

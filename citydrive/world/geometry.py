@@ -21,11 +21,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 import sumolib
 
-from citydrive.city import routes
-from citydrive.city.drive_graph import PASSENGER, DriveGraph
-from citydrive.city.errors import CityError
-from citydrive.city.pose import Pose
 from citydrive.physics.types import Indicator
+from citydrive.world import routes
+from citydrive.world.drive_graph import PASSENGER, DriveGraph
+from citydrive.world.errors import CityError
+from citydrive.world.pose import Pose
 
 if TYPE_CHECKING:
     from citydrive.cars.spec import CarSpec
@@ -218,6 +218,11 @@ class RoadGeometry:
         """The junction an edge leads into."""
         return self._edge(edge_id).getToNode().getID()
 
+    def passable(self, edge_id: str) -> bool:
+        """A road with one lane and a lane the other way beside it: an obstruction on it
+        is passed on the other side."""
+        return len(self.edge_lanes(edge_id)) == 1 and self.opposite_edge(edge_id) is not None
+
     def opposite_edge(self, edge_id: str) -> str | None:
         """The normal edge running the other way between the same two junctions, if any."""
         edge = self._edge(edge_id)
@@ -393,7 +398,7 @@ class RoadGeometry:
         rank = {d: i for i, d in enumerate(order)}
         return min(options, key=lambda option: rank.get(option[1], len(order)))[0]
 
-    # --- routes (see citydrive.city.routes) ---------------------------------------------
+    # --- routes (see citydrive.world.routes) ---------------------------------------------
 
     @cached_property
     def passenger_edges(self) -> tuple[str, ...]:
@@ -431,7 +436,3 @@ class RoadGeometry:
         if not isinstance(rng, np.random.Generator):
             rng = np.random.default_rng(rng)
         return routes.route_of_length(self, min_length, rng)
-
-    def centre_line(self, edges: Sequence[str]) -> routes.CentreLine:
-        """The line a car's centre follows along a route, through the junctions."""
-        return routes.CentreLine(self, edges)
