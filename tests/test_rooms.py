@@ -13,12 +13,12 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "citydrive"
 ROOMS_BELOW = {
-    "cars": {"files", "resources"},
-    "physics": {"cars"},
-    "ann": {"cars", "physics", "resources"},
-    "world": {"cars", "physics", "resources"},
-    "rules": {"physics", "world", "files", "resources"},
-    "city": {"cars", "physics", "world", "resources"},
+    "cars": {"files", "resources", "units"},
+    "physics": {"cars", "units"},
+    "ann": {"cars", "physics", "resources", "units"},
+    "world": {"cars", "physics", "resources", "units"},
+    "rules": {"physics", "world", "files", "resources", "units"},
+    "city": {"cars", "physics", "world", "resources", "units"},
 }
 """What each lower room may import from the rest of citydrive (besides itself)."""
 PYGAME_ALLOWED = ("viewer/", "drivers/joystick.py", "drivers/keyboard.py")

@@ -80,28 +80,36 @@ def run_task(task: dict) -> dict:
 
 
 def shown_as_recorded(out: Path, violations: list[dict]) -> list[bool]:
-    """Per violation: True if the last live warning of its rule while it was open (up to
-    a second after it was decided) had the severity recorded."""
+    """Per violation: True if the last live warning of its rule from its start to the tick
+    that decided it (the log's violation event; the lesson's end for one still open then)
+    had the severity recorded."""
     from citydrive.lesson.log import read_log
 
+    ticks = read_log(out).ticks
     shown = [
         (tick["t"], event["rule"], event["severity"])
-        for tick in read_log(out).ticks
+        for tick in ticks
         for event in tick["events"]
         if event["type"] == "warning"
     ]
+    decided = {
+        (event["rule"], event["t_start"]): tick["t"]
+        for tick in ticks
+        for event in tick["events"]
+        if event["type"] == "violation"
+    }
+    end = ticks[-1]["t"] if ticks else 0.0
     same = []
     for v in violations:
-        last = [
-            s for t, rule, s in shown if rule == v["rule"] and v["t_start"] <= t <= v["t_end"] + 1.0
-        ]
+        until = decided.get((v["rule"], v["t_start"]), end)
+        last = [s for t, rule, s in shown if rule == v["rule"] and v["t_start"] <= t <= until]
         same.append(bool(last) and last[-1] == v["severity"])
     return same
 
 
 def messages_with_ids(network: Path, violations: list[dict]) -> list[str]:
     """The messages that name one of the network's edge or junction ids (an id of digits
-    only where it stands as a place: after 'on', 'onto', 'junction' or 'at')."""
+    only where it stands as a place: after 'on', 'onto' or 'junction')."""
     import re
 
     from citydrive.world import RoadGeometry
@@ -114,7 +122,7 @@ def messages_with_ids(network: Path, violations: list[dict]) -> list[str]:
         named = [
             word
             for before, word in zip(["", *words], words, strict=False)
-            if word in ids and (not word.isdigit() or before in ("on", "onto", "junction", "at"))
+            if word in ids and (not word.isdigit() or before in ("on", "onto", "junction"))
         ]
         if named:
             found.append(v["message"])

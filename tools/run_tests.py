@@ -1,7 +1,7 @@
 """Set up and run the tests: `python3 tools/run_tests.py [--fresh] [PYTEST ARGS...]`.
 
 Creates `.venv` (anew with `--fresh`), installs citydrive with its test extra, runs
-`ruff check` and then pytest. No tests collected is a failure, not a pass.
+`ruff check`, `ruff format --check` and then pytest. No tests collected is a failure, not a pass.
 """
 
 from __future__ import annotations
@@ -22,6 +22,9 @@ def main(argv: list[str]) -> int:
     lint = subprocess.run([str(python), "-m", "ruff", "check", str(ROOT)], cwd=ROOT)
     if lint.returncode != 0:
         return lint.returncode
+    layout = subprocess.run([str(python), "-m", "ruff", "format", "--check", str(ROOT)], cwd=ROOT)
+    if layout.returncode != 0:
+        return layout.returncode
     tests = subprocess.run([str(python), "-m", "pytest", *pytest_args], cwd=ROOT)
     if tests.returncode == PYTEST_NO_TESTS:
         print("run_tests: pytest collected no tests", file=sys.stderr)

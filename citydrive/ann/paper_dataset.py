@@ -44,6 +44,7 @@ from citydrive.physics.paper import (
     paper_traction_force,
 )
 from citydrive.physics.types import Controls
+from citydrive.units import KMH_PER_M_S
 
 RunStart = Literal["chained", "rest"]
 RUN_STARTS: tuple[RunStart, ...] = ("chained", "rest")
@@ -56,8 +57,6 @@ TRAIN_SIZE = 1874
 """Training samples in the paper [-]."""
 TEST_SIZE = 40
 """Test samples in the paper [-]."""
-KMH_PER_M_S = 3.6
-"""km/h in one m/s."""
 
 
 @dataclass(frozen=True)

@@ -18,6 +18,7 @@ from citydrive.cars.spec import CarSpec
 from citydrive.physics.acceleration import TARGET_SPEEDS_KMH, acceleration_run
 from citydrive.physics.reference import Gearbox, PhysicsEngine
 from citydrive.physics.types import NEUTRAL, Controls, Engine, VehicleState
+from citydrive.units import wrap_angle
 
 REPLAY_STEP = 0.1
 """Tick of a recorded lesson [s]."""
@@ -138,7 +139,7 @@ def compare_replay(
         final_position_drift=drifts[-1],
         max_position_drift=max(drifts),
         distance_difference=surrogate[-1].odometer - reference[-1].odometer,
-        final_heading_difference=math.atan2(math.sin(heading), math.cos(heading)),
+        final_heading_difference=wrap_angle(heading),
         gear_mismatch_ticks=sum(
             a.gear != b.gear for a, b in zip(reference, surrogate, strict=True)
         ),

@@ -29,6 +29,7 @@ from citydrive.physics.paper import (
     paper_air_resistance,
     paper_traction_force,
 )
+from citydrive.units import to_kmh
 
 TABLE5_RANGES: dict[str, tuple[float, float]] = {
     "T": (0.1, 40.9),
@@ -132,10 +133,10 @@ def table5_evidence(cars: Sequence[CarSpec], gears: int = 4) -> Table5Evidence:
         traction_max=(top[0], top[1], forces[top]),
         traction_min_in_range=(bottom[0], bottom[1], in_range[bottom]),
         fourth_gears_outside=outside,
-        speed_at_ar_max_kmh=3.6 * math.sqrt(ar_max / drag_per_v2),
-        speed_at_rr_max_kmh=3.6 * rr_max / PAPER_ROLLING_COEFFICIENT,
+        speed_at_ar_max_kmh=to_kmh(math.sqrt(ar_max / drag_per_v2)),
+        speed_at_rr_max_kmh=to_kmh(rr_max / PAPER_ROLLING_COEFFICIENT),
         weakest_first_step=(weakest, first_steps[weakest]),
         rolling_coefficient=c_r,
         drag_coefficient=ar_max / v_max**2,
-        implied_speed_max_kmh=3.6 * v_max,
+        implied_speed_max_kmh=to_kmh(v_max),
     )

@@ -19,9 +19,7 @@ from typing import Any
 from citydrive.cars.spec import INCH, RPM_TO_RAD_PER_S, CarSpec
 from citydrive.files import FileValueError, read_yaml
 from citydrive.resources import data_folder
-
-KMH = 1.0 / 3.6
-"""One km/h [m/s]."""
+from citydrive.units import KMH
 
 TYRE_SIZE_PATTERN = re.compile(r"^(?P<width>\d{3})/(?P<aspect>\d{2}) ?R(?P<rim>\d{2})$")
 """ISO metric tyre size such as ``185/65 R14``."""

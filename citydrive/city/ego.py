@@ -16,6 +16,7 @@ from citydrive.city._libsumo import LIBSUMO_ERRORS, tc
 from citydrive.city._libsumo import libsumo as ls
 from citydrive.city.sumo_process import SumoProcess
 from citydrive.physics.types import Indicator, VehicleState
+from citydrive.units import wrap_angle
 from citydrive.world.geometry import RoadGeometry
 
 EGO_ID = "ego"
@@ -86,11 +87,6 @@ def sumo_angle(heading: float) -> float:
 def heading_from_sumo_angle(angle: float) -> float:
     """Heading [rad, CCW from east, -pi..pi] of a SUMO angle [deg, clockwise from north]."""
     return wrap_angle(math.radians(90.0 - angle))
-
-
-def wrap_angle(angle: float) -> float:
-    """`angle` [rad] wrapped into [-pi, pi]."""
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
 def signal_bits(indicator: Indicator, reversing: bool = False) -> int:

@@ -26,6 +26,7 @@ from citydrive.drivers.misbehaviour import Misbehaviour
 from citydrive.drivers.passing import PassingPlan
 from citydrive.drivers.pedals import PedalWork
 from citydrive.physics.types import TURN_SIDES, Controls, VehicleState
+from citydrive.units import from_kmh, wrap_angle
 from citydrive.world.drive_graph import TURNAROUNDS
 from citydrive.world.route_path import RoutePath, RouteProgress
 
@@ -226,7 +227,7 @@ class Autopilot:
         target = self.path.point_at(along + lookahead, self._offset)
         dx, dy = target[0] - rear_x, target[1] - rear_y
         alpha = math.atan2(dy, dx) - state.heading
-        alpha = math.atan2(math.sin(alpha), math.cos(alpha))
+        alpha = wrap_angle(alpha)
         distance = max(math.hypot(dx, dy), 1.0)
         angle = math.atan(2.0 * self.car.wheelbase * math.sin(alpha) / distance)
         return max(-1.0, min(1.0, angle / self.car.max_road_wheel_angle))
@@ -240,7 +241,7 @@ class Autopilot:
         excess = 0.0
         for knob in self.misbehaviours:
             if knob.name == "speeding" and knob.name in self._active:
-                excess = (knob.value if knob.value is not None else 20.0) / 3.6
+                excess = from_kmh(knob.value if knob.value is not None else 20.0)
         gaps = np.maximum(path.distance[ahead] - along - v * PREVIEW_TIME, 0.0)
         room = 2 * COMFORT_DECELERATION * gaps
         curves = float(np.min(np.sqrt(path.curve_speed[ahead] ** 2 + room)))

@@ -8,6 +8,7 @@ from typing import Any
 
 from citydrive.drivers.junction_driving import COMFORT_DECELERATION, PREVIEW_TIME
 from citydrive.physics.types import VehicleState
+from citydrive.units import wrap_angle
 
 EMERGENCY_DECELERATION = 3.0
 """Closing on the vehicle ahead so fast that matching its speed needs more than this calls
@@ -28,7 +29,7 @@ def path_leader(snapshot: Any) -> Any:
     heading = snapshot.ego.heading
     for other in snapshot.nearby:
         if other.id == leader.vehicle_id:
-            turn = math.atan2(math.sin(other.heading - heading), math.cos(other.heading - heading))
+            turn = wrap_angle(other.heading - heading)
             return leader if abs(turn) <= LEADER_MAX_HEADING else None
     return leader
 

@@ -18,6 +18,8 @@ from typing import Any
 
 import numpy as np
 
+from citydrive.units import wrap_angle
+
 CAR_ACCELERATION = 1.5
 """Acceleration the car is assumed to cross with [m/s^2]."""
 OTHER_ACCELERATION = 2.6
@@ -106,7 +108,7 @@ def crossing_is_clear(
     last = int(np.searchsorted(path.distance, front_along + SEARCH_AHEAD)) + 1
     points, along = path.points[first:last], path.distance[first:last]
     for other in others:
-        turn = abs(math.atan2(math.sin(other.heading - heading), math.cos(other.heading - heading)))
+        turn = abs(wrap_angle(other.heading - heading))
         if turn < SAME_WAY:
             continue
         hit = conflict_point(points, along, other.x, other.y, other.heading)

@@ -24,6 +24,7 @@ from citydrive.drivers.gap_acceptance import (
     crossing_is_clear,
     time_to_cover,
 )
+from citydrive.units import from_kmh
 from citydrive.world import link_states, turnaround
 from citydrive.world.drive_graph import TURNAROUNDS
 from citydrive.world.route_path import RoutePath, RouteProgress
@@ -43,7 +44,7 @@ STOP_LINE_MARGIN = 1.5
 """Where the front bumper stops before a stop line [m]."""
 STOP_SIGN_WAIT = 1.5
 """Standing time at a stop sign before moving on [s]."""
-YIELD_SPEED = 15.0 / 3.6
+YIELD_SPEED = from_kmh(15.0)
 """Speed over a yield line [m/s]."""
 YIELD_LOOK_FROM = 20.0
 """From this far before a give-way line the car looks for traffic with priority [m]."""

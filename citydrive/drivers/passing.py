@@ -8,11 +8,13 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from citydrive.units import from_kmh
+
 LOOKAHEAD = 40.0
 """An obstruction this close ahead (gap to it) is passed [m]."""
 BACK_BEYOND = 12.0
 """The car is back in its lane this far beyond the obstruction's front [m]."""
-SPEED = 25.0 / 3.6
+SPEED = from_kmh(25.0)
 """Speed while passing [m/s]."""
 PULL_OUT_SPEED = 1.5
 """Speed while moving out from standing close behind the obstruction [m/s]."""

@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from citydrive.lesson.log import read_log
+from citydrive.units import from_kmh
 
 STEP = 0.1
 """The log's tick [s]."""
@@ -47,7 +48,7 @@ class Visit:
     @property
     def limit(self) -> float:
         """The speed limit at the start [m/s] (50 km/h where the log has none)."""
-        return self.ticks[0]["limit"] or 50 / 3.6
+        return self.ticks[0]["limit"] or from_kmh(50.0)
 
 
 class CarefulRun:

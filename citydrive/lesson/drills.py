@@ -9,6 +9,7 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
+from citydrive.units import wrap_angle
 from citydrive.world import link_states
 from citydrive.world.set_pieces import (
     HOLD_DISTANCE,
@@ -134,7 +135,7 @@ def _priority(snapshot: Any, geometry: Any) -> PriorityCar:
         if geometry.edge_length(edge) / geometry.speed_limit(lane) < PRIORITY_ARRIVAL:
             continue  # too short to come from far enough
         heading = geometry.lane_pose(lane, geometry.lane(lane).length)[2]
-        turn = math.atan2(math.sin(heading - learner), math.cos(heading - learner))
+        turn = wrap_angle(heading - learner)
         if not math.radians(45) < abs(turn) < math.radians(135):
             continue  # the same way or the opposite way: not across the learner's path
         for connection in geometry.edge_connections(edge):

@@ -29,6 +29,7 @@ from citydrive.lesson.place_names import place_names
 from citydrive.lesson.records import message_events, tick_record, write_json
 from citydrive.lesson.spec import LessonFileError, LessonSpec
 from citydrive.rules import LessonFacts, RuleBook, judge, load_profile
+from citydrive.units import to_kmh
 from citydrive.world import CityError, RoadGeometry, turnaround
 from citydrive.world.drive_graph import TURNAROUNDS
 from citydrive.world.route_path import RoutePath, RouteProgress, path_turn_radius
@@ -300,7 +301,7 @@ def run_lesson(
 
 def _progress_line(t: float, state, snapshot) -> str:
     where = snapshot.edge_id or "off road"
-    return f"t={t:6.1f} s  {state.speed * 3.6:5.1f} km/h  {state.odometer:7.0f} m  {where}"
+    return f"t={t:6.1f} s  {to_kmh(state.speed):5.1f} km/h  {state.odometer:7.0f} m  {where}"
 
 
 def _lesson_driver(

@@ -8,6 +8,7 @@ from citydrive.cars.spec import RPM_TO_RAD_PER_S
 from citydrive.physics.paper import PAPER_UPSHIFT_RPM
 from citydrive.physics.shifting import SHIFT_MARGIN_BELOW_REDLINE
 from citydrive.physics.types import Controls, Engine, VehicleState
+from citydrive.units import from_kmh
 
 TARGET_SPEEDS_KMH = (50, 100, 130)
 """Speeds the test times [km/h]."""
@@ -100,7 +101,7 @@ def acceleration_run(engine: Engine) -> AccelerationResult:
         t += TEST_STEP
         trace.append(state)
         for target in TARGET_SPEEDS_KMH:
-            v_target = target / 3.6
+            v_target = from_kmh(target)
             if times[target] is None and state.speed >= v_target > previous.speed:
                 fraction = (v_target - previous.speed) / (state.speed - previous.speed)
                 times[target] = t - TEST_STEP + fraction * TEST_STEP

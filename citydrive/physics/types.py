@@ -9,6 +9,7 @@ from typing import Literal, Protocol
 import numpy as np
 
 from citydrive.cars.spec import RPM_TO_RAD_PER_S
+from citydrive.units import to_kmh
 
 Indicator = Literal["off", "left", "right", "hazard"]
 INDICATORS: tuple[Indicator, ...] = ("off", "left", "right", "hazard")
@@ -108,7 +109,7 @@ class VehicleState:
     @property
     def speed_kmh(self) -> float:
         """Longitudinal speed [km/h], for display."""
-        return self.speed * 3.6
+        return to_kmh(self.speed)
 
 
 STATE_FIELDS: tuple[str, ...] = tuple(f.name for f in fields(VehicleState))

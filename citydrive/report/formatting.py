@@ -5,8 +5,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-KMH_PER_MS = 3.6
-"""km/h in one m/s."""
+from citydrive.units import KMH_PER_M_S
 
 
 def clock(seconds: float) -> str:
@@ -17,7 +16,7 @@ def clock(seconds: float) -> str:
 
 def kmh(speed: float | None) -> str:
     """A speed [m/s] as whole km/h text."""
-    return "-" if speed is None else f"{speed * KMH_PER_MS:.0f} km/h"
+    return "-" if speed is None else f"{speed * KMH_PER_M_S:.0f} km/h"
 
 
 def km(distance: float | None) -> str:
@@ -60,7 +59,7 @@ NO_LIMIT_SHOWN = ("collision", "off_route")
 def _display_unit(symbol: str) -> tuple[float, str]:
     """(factor, display symbol) of a rule's unit symbol."""
     if symbol == "m/s":
-        return KMH_PER_MS, "km/h"
+        return KMH_PER_M_S, "km/h"
     if symbol == "m/s^2":
         return 1.0, "m/s²"
     if symbol == "rad":

@@ -20,8 +20,8 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.ticker import FuncFormatter
 
-from citydrive.report.formatting import KMH_PER_MS
 from citydrive.report.trace import Trace
+from citydrive.units import KMH_PER_M_S
 from citydrive.world.geometry import RoadGeometry
 
 DPI = 100
@@ -132,7 +132,7 @@ def map_figure(
         points = np.stack([trace.x, trace.y], axis=1)
         segments = np.stack([points[:-1], points[1:]], axis=1)
         line = LineCollection(segments, cmap="viridis", linewidths=2.5, capstyle="round")
-        line.set_array(trace.speed[1:] * KMH_PER_MS)
+        line.set_array(trace.speed[1:] * KMH_PER_M_S)
         ax.add_collection(line)
         figure.colorbar(line, ax=ax, shrink=0.8, label="speed [km/h]")
         ax.plot(trace.x[0], trace.y[0], marker="^", color="black", markersize=9, label="start")
@@ -238,17 +238,17 @@ def speed_figure(trace: Trace, violations: Sequence[dict[str, Any]]) -> bytes:
     distance_km = trace.distance / 1000.0
     ax.plot(
         trace.t,
-        trace.limit * KMH_PER_MS,
+        trace.limit * KMH_PER_M_S,
         drawstyle="steps-post",
         color="#555555",
         linewidth=1.2,
         label="limit",
     )
-    ax.plot(trace.t, trace.speed * KMH_PER_MS, color="#1f6fb4", linewidth=1.4, label="speed")
+    ax.plot(trace.t, trace.speed * KMH_PER_M_S, color="#1f6fb4", linewidth=1.4, label="speed")
     top = max(
         float(np.nanmax(trace.speed, initial=0.0)), float(np.nanmax(trace.limit, initial=0.0))
     )
-    top = top * KMH_PER_MS * 1.15 + 5.0
+    top = top * KMH_PER_M_S * 1.15 + 5.0
     for v in violations:
         start, end = v["t_start"], v["t_end"]
         colour = SEVERITY_COLOURS[v["severity"]]

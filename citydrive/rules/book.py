@@ -45,6 +45,9 @@ class RuleBook:
         ]
         self.violations: list[Violation] = []
         self._warned_at: dict[str, float] = {}
+        self._shown: set[tuple[str, float]] = set()
+        """Faults open and shown: (rule, start [s]); a fault decided without having been
+        shown open is shown when it is decided."""
 
     def check(self, snapshot: Any, controls: Controls) -> list[Warning]:
         """Run every rule on one tick; returns the warnings to show now."""
@@ -54,16 +57,20 @@ class RuleBook:
                 violation = event.violation
                 if event.final:
                     self.violations.append(violation)
-                instant = violation.t_start == violation.t_end
+                key = (violation.rule, violation.t_start)
                 if event.escalated:
                     message = f"{violation.message} It is now a {violation.severity} fault."
                     warnings.append(
                         Warning(snapshot.t, violation.rule, violation.severity, message, True)
                     )
-                elif not event.final or instant:
+                elif not event.final or key not in self._shown:
                     warnings.append(
                         Warning(snapshot.t, violation.rule, violation.severity, violation.message)
                     )
+                if event.final:
+                    self._shown.discard(key)
+                else:
+                    self._shown.add(key)
         warnings += self._advice(snapshot)
         return warnings
 

@@ -6,6 +6,7 @@ import math
 from typing import Any
 
 from citydrive.rules.base import Rule, RuleEvent, WindowRule, _Window
+from citydrive.units import to_kmh, wrap_angle
 
 
 class HarshBrakingRule(Rule):
@@ -51,9 +52,9 @@ class HarshBrakingRule(Rule):
             snapshot,
             measured=deceleration,
             threshold=allowed,
-            context={"speed_kmh": round(speed_before * 3.6, 1), "unit": "m/s^2"},
+            context={"speed_kmh": round(to_kmh(speed_before), 1), "unit": "m/s^2"},
             message=f"You braked harshly ({deceleration:.1f} m/s²) at "
-            f"{speed_before * 3.6:.0f} km/h.",
+            f"{to_kmh(speed_before):.0f} km/h.",
         )
         return [RuleEvent(violation, final=True)]
 
@@ -161,7 +162,7 @@ class HesitationRule(WindowRule):
         for v in snapshot.nearby:
             dx, dy = v.x - ego.x, v.y - ego.y
             ahead, side = dx * c + dy * s, -dx * s + dy * c
-            turn = math.atan2(math.sin(v.heading - ego.heading), math.cos(v.heading - ego.heading))
+            turn = wrap_angle(v.heading - ego.heading)
             if (
                 0.0 < ahead < self.TRAFFIC_RANGE
                 and abs(side) < self.TRAFFIC_SIDE
@@ -176,7 +177,7 @@ class HesitationRule(WindowRule):
     def track(self, window: _Window, snapshot: Any) -> None:
         window.context["unit"] = "share of the allowed speed missing"
         if self._allowed is not None:
-            window.context.setdefault("allowed_kmh", round(self._allowed * 3.6, 1))
+            window.context.setdefault("allowed_kmh", round(to_kmh(self._allowed), 1))
 
     def describe(self, window: _Window, end: Any) -> tuple[str, str]:
         return (

@@ -5,8 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from citydrive.rules.base import WindowRule, _Window
-
-KMH = 1 / 3.6
+from citydrive.units import KMH, from_kmh, to_kmh
 
 
 class SpeedingRule(WindowRule):
@@ -63,18 +62,18 @@ class SpeedingRule(WindowRule):
         return max(self.TOLERANCE_ABSOLUTE, self.TOLERANCE_RELATIVE * limit)
 
     def track(self, window: _Window, snapshot: Any) -> None:
-        window.context.setdefault("limit_kmh", round((self._limit_now or 0.0) * 3.6, 1))
+        window.context.setdefault("limit_kmh", round(to_kmh(self._limit_now or 0.0), 1))
         window.context["unit"] = "m/s over the limit"
 
     def describe(self, window: _Window, end: Any) -> tuple[str, str]:
-        limit = window.context.get("limit_kmh", 0.0) / 3.6
+        limit = from_kmh(window.context.get("limit_kmh", 0.0))
         share = window.worst / limit if limit > 0 else 0.0
         severity = "minor"
         if share > self.DANGEROUS_ABOVE:
             severity = "dangerous"
         elif share > self.SERIOUS_ABOVE:
             severity = "serious"
-        window.context["peak_kmh"] = round((limit + window.worst) * 3.6, 1)
+        window.context["peak_kmh"] = round(to_kmh(limit + window.worst), 1)
         message = (
             f"You drove at up to {window.context['peak_kmh']:.0f} km/h where the limit is "
             f"{window.context['limit_kmh']:.0f} km/h."

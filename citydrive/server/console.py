@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import Any, TextIO
 
 from citydrive.lesson.drills import DRILLS
-from citydrive.server.protocol import KMH_PER_MS
+from citydrive.units import KMH_PER_M_S
 
 HELP = (
     "type a line and press Enter to send it to the candidate; "
@@ -61,7 +61,7 @@ def parse_input(line: str) -> ConsoleInput | None:
 
 
 def _kmh(value: float | None) -> str:
-    return "  -" if value is None else f"{value * KMH_PER_MS:3.0f}"
+    return "  -" if value is None else f"{value * KMH_PER_M_S:3.0f}"
 
 
 def status_line(tick: dict[str, Any]) -> str:
@@ -71,7 +71,7 @@ def status_line(tick: dict[str, Any]) -> str:
     gear = {-1: "R", 0: "N"}.get(tick["gear"], str(tick["gear"]))
     road = tick["road"]["edge"] or "off the road"
     return (
-        f"t={tick['t']:7.1f} s  {speed * KMH_PER_MS:5.1f} km/h  limit {_kmh(limit)} km/h"
+        f"t={tick['t']:7.1f} s  {speed * KMH_PER_M_S:5.1f} km/h  limit {_kmh(limit)} km/h"
         f"{'  OVER' if over else '      '}  gear {gear:>2}  {tick['rpm']:5.0f} rpm  {road}"
     )
 

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from citydrive.lesson.drills import DRILLS
+from citydrive.units import KMH_PER_M_S
 
 VERSION = 1
 """Version of the JSON stream; every JSON line carries it as ``"v"``."""
@@ -32,8 +33,6 @@ COMMANDS = ("pause", "resume", "end", "note", "message", "drill")
 
 PAPER_DECIMALS = {"speed": 2, "rpm": 0, "y": 2, "x": 2}
 """Fixed decimals of each field of a paper line."""
-KMH_PER_MS = 3.6
-"""[km/h] per [m/s]; the paper's line is the only place speed is in km/h."""
 
 
 class LineError(ValueError):
@@ -81,7 +80,7 @@ def paper_line(state: Any, origin: tuple[float, float]) -> str:
     x0, y0 = origin
     d = PAPER_DECIMALS
     return (
-        f"{_round(state.speed * KMH_PER_MS, d['speed']):.{d['speed']}f}|"
+        f"{_round(state.speed * KMH_PER_M_S, d['speed']):.{d['speed']}f}|"
         f"{_round(state.rpm, d['rpm']):.{d['rpm']}f}|"
         f"{_round(state.y - y0, d['y']):.{d['y']}f}|"
         f"{_round(state.x - x0, d['x']):.{d['x']}f}\n"

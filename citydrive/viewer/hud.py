@@ -8,6 +8,7 @@ import math
 
 import pygame
 
+from citydrive.units import to_kmh
 from citydrive.viewer import palette
 from citydrive.viewer.frame import ViewFrame
 from citydrive.viewer.text import TextCache
@@ -62,7 +63,7 @@ class Hud:
         self._panel(surface, frame, panel_rect(size))
         self._clock(surface, frame)
         if frame.snapshot is not None and frame.snapshot.speed_limit:
-            self._limit_sign(surface, frame.snapshot.speed_limit * 3.6, (size[0] - 52, 52))
+            self._limit_sign(surface, to_kmh(frame.snapshot.speed_limit), (size[0] - 52, 52))
         if frame.next_turn is not None:
             self._next_turn(surface, frame.next_turn.text, frame.next_turn.action)
         self._messages(surface, frame.messages)
@@ -87,7 +88,7 @@ class Hud:
         rpm_text = self.text.render(f"{rpm:4.0f}", 18, palette.HUD_DIM)
         surface.blit(rpm_text, rpm_text.get_rect(center=(centre[0], centre[1] - 22)))
         x = rect.left + 2 * DIAL_RADIUS + 36
-        speed = self.text.render(f"{abs(ego.speed) * 3.6:3.0f}", 64, palette.HUD_TEXT, True)
+        speed = self.text.render(f"{to_kmh(abs(ego.speed)):3.0f}", 64, palette.HUD_TEXT, True)
         surface.blit(speed, speed.get_rect(topright=(x + 86, rect.top + 30)))
         unit = self.text.render("km/h", 22, palette.HUD_DIM)
         surface.blit(unit, (x + 90, rect.top + 62))

@@ -14,6 +14,8 @@ import math
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
+from citydrive.units import wrap_angle
+
 if TYPE_CHECKING:
     from citydrive.world.geometry import RoadGeometry
 
@@ -58,7 +60,7 @@ def polyline_curvature(
         if heading is not None and s <= reach:
             turn = h - heading
             arcs.append(s)
-            turns.append(abs(math.atan2(math.sin(turn), math.cos(turn))))
+            turns.append(abs(wrap_angle(turn)))
         heading = h
         s += length
     best, total, first = 0.0, 0.0, 0
@@ -146,7 +148,7 @@ def bend_sweeps(shape: Sequence[Point], reach: float = 0.0) -> list[float]:
         h = math.atan2(y1 - y0, x1 - x0)
         if heading is not None:
             turn = h - heading
-            turns[i] = abs(math.atan2(math.sin(turn), math.cos(turn)))
+            turns[i] = abs(wrap_angle(turn))
         heading = h
     prefix = [0.0, *itertools.accumulate(turns)]
     half = 0.5 * BEND_WINDOW

@@ -8,6 +8,8 @@ import heapq
 import math
 from typing import TYPE_CHECKING
 
+from citydrive.units import wrap_angle
+
 if TYPE_CHECKING:
     from citydrive.world.geometry import Connection, RoadGeometry
 
@@ -153,4 +155,4 @@ def turn_angle(geometry: RoadGeometry, link: Connection) -> float:
     heading_in = math.atan2(before[-1][1] - before[-2][1], before[-1][0] - before[-2][0])
     heading_out = math.atan2(after[1][1] - after[0][1], after[1][0] - after[0][0])
     turn = heading_out - heading_in
-    return math.atan2(math.sin(turn), math.cos(turn))
+    return wrap_angle(turn)

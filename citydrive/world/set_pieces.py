@@ -14,6 +14,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from citydrive.units import from_kmh, to_kmh
 from citydrive.world import link_states
 
 HOLD_DISTANCE = 150.0
@@ -160,7 +161,7 @@ def parse_set_piece(mapping: Any) -> SetPiece:
         amber = number("amber_s") if "amber_s" in mapping else None
         return AmberOnApproach(text("junction"), number("time_to_line_s"), amber)
     if kind == SlowCar.kind:
-        return SlowCar(text("edge"), number("speed_kmh") / 3.6, number("ahead_m"))
+        return SlowCar(text("edge"), from_kmh(number("speed_kmh")), number("ahead_m"))
     route = mapping["route"]
     if not isinstance(route, list) or len(route) < 2 or not all(isinstance(e, str) for e in route):
         raise SetPieceError("route", fields["route"], route)
@@ -188,7 +189,7 @@ def set_piece_document(piece: SetPiece) -> dict[str, Any]:
         return {
             "kind": piece.kind,
             "edge": piece.edge,
-            "speed_kmh": round(piece.speed * 3.6, 6),
+            "speed_kmh": round(to_kmh(piece.speed), 6),
             "ahead_m": piece.ahead,
         }
     return {
@@ -215,7 +216,7 @@ def describe_set_piece(piece: SetPiece) -> str:
         )
     if isinstance(piece, SlowCar):
         return (
-            f"a car driving at {piece.speed * 3.6:.0f} km/h pulls in {piece.ahead:g} m ahead "
+            f"a car driving at {to_kmh(piece.speed):.0f} km/h pulls in {piece.ahead:g} m ahead "
             f"of the car on {piece.edge}"
         )
     return (

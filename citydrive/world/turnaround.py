@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from citydrive.units import wrap_angle
 from citydrive.world.drivable_area import drivable_area
 from citydrive.world.drive_graph import TURNAROUNDS
 from citydrive.world.errors import CityError
@@ -109,7 +110,7 @@ def dubins_paths(
             continue
         poses = _drive(start, word, lengths, radius)
         x, y, h = poses[-1]
-        if math.hypot(x - end[0], y - end[1]) > 0.01 or abs(_wrap(h - end[2])) > 1e-3:
+        if math.hypot(x - end[0], y - end[1]) > 0.01 or abs(wrap_angle(h - end[2])) > 1e-3:
             continue
         found.append((sum(lengths), poses))
     found.sort(key=lambda item: item[0])
@@ -229,7 +230,3 @@ def _heading(a, b) -> float:
 
 def _mod(angle: float) -> float:
     return angle % (2 * math.pi)
-
-
-def _wrap(angle: float) -> float:
-    return (angle + math.pi) % (2 * math.pi) - math.pi

@@ -15,6 +15,7 @@ from citydrive.city._libsumo import libsumo
 from citydrive.city._sumo_home import sumo_binary
 from citydrive.physics.types import VehicleState
 from citydrive.world import RoadGeometry
+from citydrive.world.route_path import RoutePath
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 CITY_NET = REPO_ROOT / "networks" / "artificial-city" / "artificial-city.net.xml"
@@ -46,7 +47,7 @@ def test_grid_gives_a_seeded_route_the_learner_can_drive(grid_net, tmp_path):
     assert route == geometry.route_of_length(1000.0, np.random.default_rng(11))
     assert geometry.route_length(route) >= 1000.0
     geometry.check_route(route)
-    line = geometry.centre_line(route)
+    line = RoutePath(geometry, route)
     exits = []
     with City(grid_net, 5, 600, CAR, route, geometry=geometry, cache_dir=tmp_path) as city:
         city.start()
@@ -71,7 +72,7 @@ def test_grid_gives_a_seeded_route_the_learner_can_drive(grid_net, tmp_path):
 def run_lesson(seed: int, cache_dir: Path) -> tuple[bytes, list]:
     route = ["J9_J10", "J10_J11", "J11_J12"]
     city = City(CITY_NET, seed, 6000, CAR, route, cache_dir=cache_dir, warmup=90.0, traffic_end=300)
-    line = city.geometry.centre_line(route)
+    line = RoutePath(city.geometry, route)
     snapshots = []
     try:
         city.start()

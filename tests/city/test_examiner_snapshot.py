@@ -17,6 +17,7 @@ from citydrive.lesson.catalogue import find_lesson
 from citydrive.physics.types import VehicleState
 from citydrive.rules.lane_rules import OffRoadRule
 from citydrive.world import RoadGeometry
+from citydrive.world.route_path import RoutePath
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 NET_FILE = REPO_ROOT / "networks" / "artificial-city" / "artificial-city.net.xml"
@@ -30,7 +31,7 @@ SPEED = 12.0
 def drive(tmp_path_factory) -> tuple[RoadGeometry, list[str], list]:
     geometry = RoadGeometry.load(NET_FILE)
     route = list(find_lesson("long-mixed").route_edges)
-    line = geometry.centre_line(route)
+    line = RoutePath(geometry, route)
     snapshots = []
     city = City(
         NET_FILE, 1, 0.0, CAR, route, geometry=geometry, cache_dir=tmp_path_factory.mktemp("c")

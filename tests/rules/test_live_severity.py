@@ -66,3 +66,24 @@ def test_on_a_lesson_the_last_severity_shown_of_each_fault_is_the_one_recorded(t
     during = [e["severity"] for t, e in warnings if fault["t_start"] <= t <= fault["t_end"] + 0.5]
     assert len(during) >= 2, "shown when it opened and again when it grew"
     assert during[-1] == fault["severity"] == "dangerous"
+
+
+def test_a_fault_decided_after_it_began_is_shown_when_it_is_decided():
+    """A rule that decides a fault over a span (stopping in a junction) and never showed it
+    open: the book shows it the tick it is decided, with its severity."""
+    from citydrive.rules.base import Rule, RuleEvent
+
+    class Spanning(Rule):
+        rule_id = "stop_in_junction"
+        default_severity = "minor"
+
+        def check(self, snapshot, controls):
+            if abs(snapshot.t - 2.0) > 1e-9:
+                return []
+            return [RuleEvent(self.violation(snapshot, t_start=1.0, message="Stopped."), True)]
+
+    book = RuleBook(load_profile("uk"), FACTS)
+    book.rules = [Spanning(FACTS)]
+    shown = [w for n in range(1, 31) for w in book.check(snap(0.1 * n), Controls())]
+    assert [(w.t, w.severity, w.message) for w in shown] == [(2.0, "minor", "Stopped.")]
+    assert [v.t_start for v in book.violations] == [1.0]
