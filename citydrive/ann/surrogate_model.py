@@ -1,18 +1,23 @@
 """`SurrogateModel`: the surrogate's trained network with its scaling and provenance, and its
 weight file (`.npz`, no pickles).
 
-The file carries fingerprints of what the network was trained from: the physics sources
-(`PHYSICS_SOURCES`) and the feature code, the car files' bytes, and the network's layout. On
-load a different physics fingerprint or car fingerprint gives a warning naming
-`citydrive ann train`; an unreadable, incomplete or wrong-shaped file is an error.
+The file carries fingerprints of what the network was trained from, taken from behaviour,
+not from source bytes: what the reference engine does from fixed probe states
+(`PROBES`) with each car trained on, the feature layout and the network's layout; and the
+values of the cars trained on. A refactor of the physics that keeps its behaviour, a
+comment, or a new car keeps the weights valid; changed behaviour or an edited training car
+gives a warning naming `citydrive ann train`. An unreadable, incomplete or wrong-shaped file
+is an error.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import warnings
 import zipfile
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
@@ -21,19 +26,35 @@ import numpy as np
 
 from citydrive.ann.network import FeedForwardNetwork
 from citydrive.ann.surrogate_features import FEATURE_NAMES, OUTPUT_NAMES
-from citydrive.cars.loader import cars_directory
+from citydrive.cars.loader import car_names as car_list
+from citydrive.cars.loader import load_car
+from citydrive.cars.spec import CarSpec
+from citydrive.physics.reference import PhysicsEngine
+from citydrive.physics.types import Controls, VehicleState
 
-PHYSICS_SOURCES = (
-    "physics/params.py",
-    "physics/longitudinal.py",
-    "physics/powertrain.py",
-    "physics/gearbox.py",
-    "physics/reference.py",
-    "physics/shifting.py",
-    "ann/surrogate_features.py",
-    "ann/surrogate_estimate.py",
+PROBES = (
+    # speed [m/s], gear, engine speed [rad/s], throttle, brake, clutch, steer, running
+    (0.0, 1, 80.0, 0.0, 0.0, 1.0, 0.0, True),
+    (0.0, 1, 150.0, 0.4, 0.0, 0.5, 0.0, True),
+    (3.0, 1, 200.0, 1.0, 0.0, 0.0, 0.0, True),
+    (8.0, 2, 300.0, 0.6, 0.0, 0.0, 0.2, True),
+    (14.0, 3, 350.0, 1.0, 0.0, 0.0, 0.0, True),
+    (14.0, 3, 350.0, 0.0, 0.5, 0.0, 0.0, True),
+    (14.0, 3, 350.0, 0.0, 0.0, 1.0, -0.3, True),
+    (22.0, 4, 450.0, 0.3, 0.0, 0.0, 0.05, True),
+    (30.0, 5, 500.0, 1.0, 0.0, 0.0, 0.0, True),
+    (30.0, 5, 500.0, 0.0, 1.0, 0.0, 0.0, True),
+    (5.0, 0, 80.0, 0.0, 0.0, 0.0, 0.0, True),
+    (2.0, 2, 60.0, 0.2, 0.0, 0.0, 0.0, True),
+    (10.0, 3, 0.0, 0.0, 0.0, 0.0, 0.0, False),
+    (1.0, -1, 120.0, 0.3, 0.0, 0.0, 0.4, True),
 )
-"""Sources, relative to the `citydrive` package, whose code decides what the network learns."""
+"""States and controls the reference engine is stepped from for the fingerprint (one 0.1 s
+step each): standing, moving off, every gear, braking, coasting, turning, stalled, reverse."""
+PROBE_STEP = 0.1
+"""[s]"""
+PROBE_DIGITS = 9
+"""Significant digits of the probed results that count."""
 SHIPPED_WEIGHTS = Path(__file__).resolve().parent / "weights" / "surrogate.npz"
 """The weight file that ships with citydrive."""
 FORMAT_VERSION = 1
@@ -60,19 +81,43 @@ def _digest(chunks) -> str:
     return sha.hexdigest()
 
 
-def physics_fingerprint(layer_sizes: tuple[int, ...]) -> str:
-    """sha256 over the physics sources' bytes, the feature and output names and the layout."""
-    package = Path(__file__).resolve().parents[1]
-    chunks = [(name, (package / name).read_bytes()) for name in PHYSICS_SOURCES]
+def _trained(car_names: Sequence[str] | None) -> list[CarSpec]:
+    names = car_names if car_names is not None else car_list()
+    return [load_car(name) for name in sorted(names)]
+
+
+def _rounded(value: float) -> str:
+    return f"{value:.{PROBE_DIGITS}g}"
+
+
+def physics_fingerprint(
+    layer_sizes: tuple[int, ...], car_names: Sequence[str] | None = None
+) -> str:
+    """sha256 over what the reference engine does: the state one `PROBE_STEP` after each of
+    `PROBES`, for each car of `car_names` (default: the shipped cars), to `PROBE_DIGITS`
+    significant digits; with the feature and output names and the network's layout."""
+    chunks = []
+    for car in _trained(car_names):
+        engine = PhysicsEngine(car)
+        for speed, gear, omega, throttle, brake, clutch, steer, running in PROBES:
+            state = VehicleState(speed=speed, gear=gear, engine_speed=omega, engine_running=running)
+            controls = Controls(throttle=throttle, brake=brake, clutch=clutch, steer=steer)
+            after = engine.step(state, controls, PROBE_STEP)
+            values = dataclasses.astuple(after)
+            chunks.append((car.name, " ".join(_rounded(float(v)) for v in values).encode()))
     layout = {"features": FEATURE_NAMES, "outputs": OUTPUT_NAMES, "layers": list(layer_sizes)}
     chunks.append(("layout", json.dumps(layout, sort_keys=True).encode()))
     return _digest(chunks)
 
 
-def cars_fingerprint() -> str:
-    """sha256 over the car files' names and bytes (`cars/*.yaml`)."""
-    files = sorted(cars_directory().glob("*.yaml"))
-    return _digest((f.name, f.read_bytes()) for f in files)
+def cars_fingerprint(car_names: Sequence[str] | None = None) -> str:
+    """sha256 over the values (not the file bytes: comments and sources do not count) of the
+    cars of `car_names` (default: the shipped cars)."""
+    chunks = []
+    for car in _trained(car_names):
+        values = {k: v for k, v in dataclasses.asdict(car).items() if k != "sources"}
+        chunks.append((car.name, json.dumps(values, sort_keys=True, default=str).encode()))
+    return _digest(chunks)
 
 
 @dataclass(frozen=True)
@@ -232,16 +277,25 @@ def load_model(path: Path, check_fingerprint: bool = True) -> SurrogateModel:
 def check_fingerprints(model: SurrogateModel, path: Path | str = "weights") -> list[str]:
     """Warn (and return the messages) where `model` came from other physics or car files."""
     messages = []
-    if model.physics_fingerprint != physics_fingerprint(model.layer_sizes):
+    trained = model.info.get("cars")
+    missing = [name for name in trained or () if name not in car_list()]
+    if missing:
+        names = ", ".join(missing)
+        message = (
+            f"{path}: the surrogate was trained on cars that are gone ({names}): {RETRAIN_HINT}"
+        )
+        warnings.warn(message, SurrogateFingerprintWarning, stacklevel=3)
+        return [message]
+    if model.physics_fingerprint != physics_fingerprint(model.layer_sizes, trained):
         messages.append(
             f"{path}: the surrogate was trained on a different version of the physics "
             "(citydrive/physics sources or the feature code changed since); its results may "
             f"be off: {RETRAIN_HINT}"
         )
-    if model.cars_fingerprint != cars_fingerprint():
+    if model.cars_fingerprint != cars_fingerprint(trained):
         messages.append(
-            f"{path}: the car files (cars/*.yaml) changed since the surrogate was trained; new "
-            "or edited cars are served through their parameters, but check them with "
+            f"{path}: the values of the cars it was trained on (cars/*.yaml) changed since; "
+            "edited cars are served through their parameters, but check them with "
             f"`citydrive ann check` or {RETRAIN_HINT}"
         )
     for message in messages:

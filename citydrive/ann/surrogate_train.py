@@ -156,8 +156,8 @@ def train_surrogate(
         descriptor_names=DESCRIPTOR_NAMES,
         descriptor_min=descriptor_min,
         descriptor_max=descriptor_max,
-        physics_fingerprint=physics_fingerprint(network.layer_sizes),
-        cars_fingerprint=cars_fingerprint(),
+        physics_fingerprint=physics_fingerprint(network.layer_sizes, [c.name for c in cars]),
+        cars_fingerprint=cars_fingerprint([c.name for c in cars]),
         info={
             "settings": {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(s).items()},
             "cars": [c.name for c in cars],

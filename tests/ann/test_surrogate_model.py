@@ -29,10 +29,11 @@ MAX_WEIGHT_FILE_BYTES = 1_000_000
 def test_the_shipped_weights_are_small_and_match_the_physics_and_cars():
     assert SHIPPED_WEIGHTS.stat().st_size < MAX_WEIGHT_FILE_BYTES
     model = shipped_model()
-    assert model.physics_fingerprint == physics_fingerprint(model.layer_sizes)
-    assert model.cars_fingerprint == cars_fingerprint()
+    trained = model.info["cars"]
+    assert model.physics_fingerprint == physics_fingerprint(model.layer_sizes, trained)
+    assert model.cars_fingerprint == cars_fingerprint(trained)
     assert model.info["trainer"] == "levenberg-marquardt"
-    assert sorted(model.info["cars"]) == sorted(c.name for c in load_cars())
+    assert set(trained) <= {c.name for c in load_cars()}, "trained on shipped cars"
 
 
 def test_every_shipped_car_lies_inside_the_training_range():
@@ -113,3 +114,32 @@ def test_a_shipped_copy_loads_without_warnings(tmp_path, recwarn):
     shutil.copy(SHIPPED_WEIGHTS, path)
     load_model(path)
     assert not [w for w in recwarn if issubclass(w.category, SurrogateFingerprintWarning)]
+
+
+def test_the_fingerprint_follows_behaviour_not_source_bytes(tmp_path, monkeypatch):
+    """A comment in a car file keeps the fingerprints; a changed value or a reference engine
+    that steps differently changes them."""
+    import dataclasses
+
+    from citydrive.ann import surrogate_model
+    from citydrive.cars.loader import cars_directory, load_car
+    from citydrive.physics.reference import PhysicsEngine
+
+    model = shipped_model()
+    trained = model.info["cars"]
+    before = (physics_fingerprint(model.layer_sizes, trained), cars_fingerprint(trained))
+    for name in trained:
+        text = (cars_directory() / f"{name}.yaml").read_text()
+        (tmp_path / f"{name}.yaml").write_text("# a comment added\n" + text)
+    monkeypatch.setattr(surrogate_model, "load_car", lambda n: load_car(tmp_path / f"{n}.yaml"))
+    commented = (physics_fingerprint(model.layer_sizes, trained), cars_fingerprint(trained))
+    assert commented == before
+    heavier = lambda n: dataclasses.replace(load_car(n), mass=load_car(n).mass + 1.0)  # noqa: E731
+    monkeypatch.setattr(surrogate_model, "load_car", heavier)
+    assert cars_fingerprint(trained) != before[1]
+    assert physics_fingerprint(model.layer_sizes, trained) != before[0]
+    monkeypatch.setattr(surrogate_model, "load_car", load_car)
+    original = PhysicsEngine.step
+    slower = lambda self, s, c, dt: dataclasses.replace(original(self, s, c, dt), speed=0.0)  # noqa: E731
+    monkeypatch.setattr(PhysicsEngine, "step", slower)
+    assert physics_fingerprint(model.layer_sizes, trained) != before[0]
