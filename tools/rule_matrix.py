@@ -69,6 +69,7 @@ def run_task(task: dict) -> dict:
         row["reason"] = outcome.reason
         row["shown_as_recorded"] = shown_as_recorded(Path(task["out"]), report["violations"])
         row["messages_with_ids"] = messages_with_ids(task["spec"].network, report["violations"])
+        row["rescored_as_recorded"] = rescored_as_recorded(Path(task["out"]), report["violations"])
     except Exception as error:
         where = traceback.extract_tb(error.__traceback__)[-1]
         row["error"] = (
@@ -129,6 +130,21 @@ def messages_with_ids(network: Path, violations: list[dict]) -> list[str]:
     return found
 
 
+def rescored_as_recorded(out: Path, violations: list[dict]) -> bool:
+    """True if the rule book run again over the lesson's world log finds exactly the
+    violations it recorded (rule, severity, start, end)."""
+    from citydrive.report import build_report
+
+    again = build_report(out, html=False, rescore_log=True).document["violations"]
+
+    def keys(found):
+        return [(v["rule"], v["severity"], v["t_start"], v["t_end"]) for v in found]
+
+    return keys(again) == keys(violations)
+
+
+RESCORED: list[bool] = []
+"""Every lesson of the runs: re-scored from its log as it was recorded?"""
 IDS: list[str] = []
 """Messages of the runs that name a network id."""
 SHOWN: list[bool] = []
@@ -146,6 +162,8 @@ def run_all(tasks: list[dict], workers: int, what: str = "lessons") -> list[dict
     for row in rows:
         SHOWN.extend(row.get("shown_as_recorded", []))
         IDS.extend(row.get("messages_with_ids", []))
+        if "rescored_as_recorded" in row:
+            RESCORED.append(row["rescored_as_recorded"])
     return rows
 
 
@@ -348,6 +366,7 @@ def main(argv: list[str] | None = None) -> int:
         print()
         zoo_table(Zoo(names, args.seed, workers, args.out))
     print(f"\nshown live with the severity recorded: {sum(SHOWN)} of {len(SHOWN)} faults")
+    print(f"lessons re-scored from their log as recorded: {sum(RESCORED)} of {len(RESCORED)}")
     print(f"messages naming a network id: {len(IDS)}" + "".join(f"\n  {m}" for m in IDS[:10]))
     print(f"\n{time.perf_counter() - started:.0f} s with {workers} workers", file=sys.stderr)
     return 0

@@ -27,6 +27,11 @@ def register(commands) -> None:
         "--db", type=Path, metavar="PATH", help="also record the lesson in this history database"
     )
     parser.add_argument("--no-html", action="store_true", help="write report.json only")
+    parser.add_argument(
+        "--rescore",
+        action="store_true",
+        help="judge the lesson again: run the rule book over its world log (under --profile)",
+    )
     parser.set_defaults(run=run)
 
 
@@ -35,7 +40,11 @@ def run(args: argparse.Namespace) -> int:
     cannot take it (the report files are written first)."""
     try:
         report = build_report(
-            args.lesson_dir, profile=args.profile, db=args.db, html=not args.no_html
+            args.lesson_dir,
+            profile=args.profile,
+            db=args.db,
+            html=not args.no_html,
+            rescore_log=args.rescore,
         )
     except (HistoryError, sqlite3.Error) as error:
         print(f"citydrive: error: history database {args.db}: {error}", file=sys.stderr)

@@ -23,12 +23,13 @@ from citydrive.drivers.script import ScriptSource
 from citydrive.lesson.control import DrillRequest, InstructorMessage, LessonControl, Pacer
 from citydrive.lesson.drills import DRILL_SOURCE, DrillUnavailable, plan_drill
 from citydrive.lesson.engines import make_engine
+from citydrive.lesson.facts import lesson_facts
 from citydrive.lesson.listeners import LessonInfo, LessonListener, TickReport
 from citydrive.lesson.log import LessonLog
-from citydrive.lesson.place_names import place_names
 from citydrive.lesson.records import message_events, tick_record, write_json
 from citydrive.lesson.spec import LessonFileError, LessonSpec
-from citydrive.rules import LessonFacts, RuleBook, judge, load_profile
+from citydrive.lesson.world_log import WorldLog
+from citydrive.rules import RuleBook, judge, load_profile
 from citydrive.units import to_kmh
 from citydrive.world import CityError, RoadGeometry, turnaround
 from citydrive.world.drive_graph import TURNAROUNDS
@@ -146,15 +147,13 @@ def run_lesson(
     control = control or LessonControl()
     write_json(out_dir / "lesson.json", {**spec.to_document(), "route_edges": route})
     profile = load_profile(spec.profile)
-    roads = _route_roads(geometry, route)
-    passable = frozenset(road for road in roads if geometry.passable(road))
-    places = place_names(geometry, route)
-    book = RuleBook(profile, LessonFacts(car.length, car.width, roads, passable, places))
+    book = RuleBook(profile, lesson_facts(car, geometry, route))
     notices = _network_notices(geometry)
     for notice in notices:
         if warn:
             warn(f"note: {notice}")
     log = LessonLog(out_dir)
+    world_log = WorldLog(out_dir)
     log.header(
         {
             "lesson": spec.to_document(),
@@ -218,6 +217,7 @@ def run_lesson(
                     t, state, controls, snapshot, warnings, new, messages, [e for _, e in drilled]
                 )
                 log.tick(record)
+                world_log.tick(t, snapshot, controls)
                 logged = clock()
                 report = TickReport(t, state, controls, snapshot, warnings, new, messages, record)
                 for listener in listeners:
@@ -265,6 +265,7 @@ def run_lesson(
         if city_notes:
             end["city_notes"] = list(city_notes)
         log.end(end)
+        world_log.close()
         already = {id(v) for v in book.violations}
         violations = book.finish(snapshot)
         open_at_end = tuple(v for v in violations if id(v) not in already)
@@ -417,14 +418,3 @@ def _network_notices(geometry: RoadGeometry) -> list[str]:
         "meant to switch its signal programs from outside"
         for tls, longest in geometry.long_signal_phases(LONG_SIGNAL_PHASE)
     ]
-
-
-def _route_roads(geometry: RoadGeometry, route: list[str]) -> tuple[str, ...]:
-    """The route's edges and their opposite directions: driving on the wrong side of a route
-    road is a wrong-way fault, not leaving the route."""
-    roads = list(route)
-    for edge in route:
-        opposite = geometry.opposite_edge(edge)
-        if opposite is not None and opposite not in roads:
-            roads.append(opposite)
-    return tuple(roads)

@@ -14,6 +14,7 @@ from citydrive.report.history_db import RecordResult, record_lesson
 from citydrive.report.network import load_geometry
 from citydrive.report.plots import MapMarker, engine_figure, map_figure, speed_figure
 from citydrive.report.report_html import Figures, render_report
+from citydrive.report.rescore import rescore
 from citydrive.report.source import read_lesson_dir
 from citydrive.report.trace import Trace
 from citydrive.rules import Profile, load_profile
@@ -76,6 +77,7 @@ def build_report(
     profile: str | Path | Profile | None = None,
     db: str | Path | None = None,
     html: bool = True,
+    rescore_log: bool = False,
 ) -> Report:
     """Make the report of the lesson in `lesson_dir` from its files alone.
 
@@ -85,6 +87,8 @@ def build_report(
             lesson ran under.
         db: a history database to record the lesson in.
         html: also write `report.html`.
+        rescore_log: judge the lesson again: run the rule book of `profile` over its world
+            log (`report.rescore`) instead of taking the violations it recorded.
 
     Writes `report.json` (and `report.html`) into `lesson_dir`; the same files and profile
     give the same bytes.
@@ -94,7 +98,8 @@ def build_report(
         profile = load_profile(profile or lesson_profile_name(source) or DEFAULT_PROFILE)
     trace = Trace.from_ticks(source.record.ticks, source.step)
     geometry = load_geometry(source.lesson.get("network"))
-    document, _ = build_document(source, profile, trace, geometry)
+    rescored = rescore(source, profile) if rescore_log else None
+    document, _ = build_document(source, profile, trace, geometry, rescored)
     json_path = source.directory / REPORT_JSON
     _write_atomic(json_path, report_bytes(document))
     html_path = None

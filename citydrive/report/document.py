@@ -81,12 +81,20 @@ def candidate_of(source: LessonSource) -> str:
 
 
 def build_document(
-    source: LessonSource, profile: Profile, trace: Trace, geometry: RoadGeometry | None
+    source: LessonSource,
+    profile: Profile,
+    trace: Trace,
+    geometry: RoadGeometry | None,
+    rescored: list[Violation] | None = None,
 ) -> tuple[dict[str, Any], list[Scored]]:
-    """The report.json document and the scored violations it lists."""
+    """The report.json document and the scored violations it lists: the recorded ones, or
+    `rescored` (the rule book run again over the world log)."""
     header, end, summary = source.record.header, source.record.end, source.summary or {}
     lesson = source.lesson
-    violations, origin = lesson_violations(source)
+    if rescored is None:
+        violations, origin = lesson_violations(source)
+    else:
+        violations, origin = sorted(rescored, key=lambda v: (v.t_start, v.rule)), "rescore"
     scored = score_violations(violations, profile)
     route = list(lesson.get("route_edges") or header.get("route_edges") or [])
     planned = lesson.get("duration_s")

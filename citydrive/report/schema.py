@@ -100,7 +100,7 @@ REPORT_SCHEMA: dict[str, Any] = {
                     "torn_last_line": _BOOL,
                     "summary_file": _BOOL,
                     "violations_file": _BOOL,
-                    "violations_from": {"enum": ["violations.json", "log"]},
+                    "violations_from": {"enum": ["violations.json", "log", "rescore"]},
                 }
             ),
             "profile": _object(

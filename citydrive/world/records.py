@@ -1,0 +1,72 @@
+"""One record of a tick: a `WorldSnapshot` (and the `Controls` the rules saw) as plain JSON
+data and back, exactly — every float as Python writes it, so a recorded lesson re-scored
+gives the rule book the very values it had live.
+
+The codec follows the dataclasses' own fields and type hints: nested snapshot parts,
+tuples of them, mappings and optional fields; nothing to keep in step by hand.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import types
+import typing
+from collections.abc import Mapping
+from typing import Any
+
+from citydrive.physics.types import Controls
+from citydrive.world.snapshot import WorldSnapshot
+
+
+def to_record(value: Any) -> Any:
+    """A dataclass, tuple, mapping or plain value as JSON-ready data (dataclasses as
+    mappings of their fields)."""
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {f.name: to_record(getattr(value, f.name)) for f in dataclasses.fields(value)}
+    if isinstance(value, tuple | list):
+        return [to_record(v) for v in value]
+    if isinstance(value, Mapping):
+        return {str(k): to_record(v) for k, v in value.items()}
+    return value
+
+
+def snapshot_from_record(record: Mapping[str, Any]) -> WorldSnapshot:
+    """The `WorldSnapshot` that `to_record` wrote."""
+    return _build(WorldSnapshot, record)
+
+
+def controls_from_record(record: Mapping[str, Any]) -> Controls:
+    """The `Controls` that `to_record` wrote."""
+    return _build(Controls, record)
+
+
+@functools.cache
+def _hints(cls: type) -> dict[str, Any]:
+    return typing.get_type_hints(cls)
+
+
+def _build(cls: type, record: Mapping[str, Any]) -> Any:
+    hints = _hints(cls)
+    names = {f.name for f in dataclasses.fields(cls)}
+    return cls(**{k: _value(hints[k], v) for k, v in record.items() if k in names})
+
+
+def _value(hint: Any, value: Any) -> Any:
+    if value is None:
+        return None
+    origin = typing.get_origin(hint)
+    if origin in (typing.Union, types.UnionType):
+        options = [a for a in typing.get_args(hint) if a is not type(None)]
+        return _value(options[0], value) if len(options) == 1 else value
+    if dataclasses.is_dataclass(hint):
+        return _build(hint, value)
+    if origin is tuple:
+        args = typing.get_args(hint)
+        item = args[0] if args else Any
+        return tuple(_value(item, v) for v in value)
+    if origin in (Mapping, dict) or hint in (Mapping, dict):
+        return dict(value)
+    if hint is float and isinstance(value, int):
+        return float(value)
+    return value
