@@ -14,6 +14,10 @@ from citydrive.rules.registry import RULE_CLASSES
 from citydrive.rules.violation import Violation
 from citydrive.world import link_states
 
+MOVED_OFF = 0.5
+"""The car has moved off once it went this fast [m/s], or once its engine stalled (which
+takes a gear: an attempt to move off). Nothing decided before is a fault: a candidate preparing at
+the start, in neutral."""
 WARNING_COOL_DOWN = 5.0
 """Advice is given again no sooner than this [s]."""
 RED_AHEAD_MARGIN = 1.5
@@ -46,15 +50,25 @@ class RuleBook:
         self.violations: list[Violation] = []
         self._warned_at: dict[str, float] = {}
         self._shown: set[tuple[str, float]] = set()
+        self._moved_off_at: float | None = None
+        """When the car first moved off [s]; None before."""
+        self._engine_was_running = True
         """Faults open and shown: (rule, start [s]); a fault decided without having been
         shown open is shown when it is decided."""
 
     def check(self, snapshot: Any, controls: Controls) -> list[Warning]:
         """Run every rule on one tick; returns the warnings to show now."""
         warnings = []
+        ego = snapshot.ego
+        stalled = self._engine_was_running and not ego.engine_running
+        self._engine_was_running = ego.engine_running
+        if self._moved_off_at is None and (abs(ego.speed) >= MOVED_OFF or stalled):
+            self._moved_off_at = snapshot.t
         for rule in self.rules:
             for event in rule.check(snapshot, controls):
                 violation = event.violation
+                if self._moved_off_at is None:
+                    continue  # before the first move-off: preparing, not driving
                 if event.final:
                     self.violations.append(violation)
                 key = (violation.rule, violation.t_start)
@@ -76,7 +90,7 @@ class RuleBook:
 
     def finish(self, snapshot: Any) -> list[Violation]:
         """Close open windows at the end of the lesson; returns all violations by start."""
-        if snapshot is not None:
+        if snapshot is not None and self._moved_off_at is not None:
             for rule in self.rules:
                 self.violations += [event.violation for event in rule.finish(snapshot)]
         self.violations.sort(key=lambda v: (v.t_start, v.rule))

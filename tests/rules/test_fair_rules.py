@@ -57,3 +57,27 @@ def test_the_first_move_off_of_the_lesson_needs_the_indicator():
     standing = [snap(t, 0.0) for t in _ticks(0.1, 5.0)]
     going = [snap(t, 3.0) for t in _ticks(5.1, 2.0)]
     assert _indicator_faults(standing + going) == ["You moved off without indicating."]
+
+
+def _book_faults(snapshots: list) -> list[str]:
+    from citydrive.rules import RuleBook, load_profile
+
+    book = RuleBook(load_profile("uk"), FACTS)
+    for s in snapshots:
+        book.check(s, Controls())
+    return [v.rule for v in book.finish(snapshots[-1])]
+
+
+def test_nothing_before_the_first_move_off_is_a_fault():
+    """Standing at the start for a long time (preparing) is no hesitation and no fault; a
+    stall is an attempt to move off and counts, before moving or after."""
+    preparing = [snap(t, 0.0, off_road_distance=1.0) for t in _ticks(0.1, 30.0)]
+    assert _book_faults(preparing) == []
+    moving = [snap(t, 5.0, off_road_distance=1.0) for t in _ticks(30.1, 3.0)]
+    # still off the road after moving off: that counts (and so does moving off unsignalled)
+    assert sorted(_book_faults(preparing + moving)) == ["indicator", "off_road"]
+    stalling = [snap(t, 0.0, engine_running=t < 1.0) for t in _ticks(0.1, 3.0)]
+    assert _book_faults(stalling) == ["stall"]
+    moved = [snap(t, 5.0) for t in _ticks(0.1, 2.0)]
+    stalled = [snap(t, 0.0, engine_running=False) for t in _ticks(2.1, 2.0)]
+    assert _book_faults(moved + stalled) == ["stall"]
