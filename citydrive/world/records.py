@@ -16,19 +16,33 @@ from collections.abc import Mapping
 from typing import Any
 
 from citydrive.physics.types import Controls
-from citydrive.world.snapshot import WorldSnapshot
+from citydrive.world.snapshot import JunctionFoe, NearbyVehicle, WorldSnapshot
+
+ROWS = (NearbyVehicle, JunctionFoe)
+"""Parts that come many to a tick, written as lists of their fields' values in field order
+(no keys), which keeps the world log small and quick to write."""
 
 
 def to_record(value: Any) -> Any:
     """A dataclass, tuple, mapping or plain value as JSON-ready data (dataclasses as
-    mappings of their fields)."""
+    mappings of their fields, `ROWS` as lists of their values)."""
+    if isinstance(value, str | int | float | bool) or value is None:
+        return value
+    kind = type(value)
+    if kind in ROWS:
+        return [getattr(value, name) for name in _field_names(kind)]
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
-        return {f.name: to_record(getattr(value, f.name)) for f in dataclasses.fields(value)}
+        return {name: to_record(getattr(value, name)) for name in _field_names(kind)}
     if isinstance(value, tuple | list):
         return [to_record(v) for v in value]
     if isinstance(value, Mapping):
         return {str(k): to_record(v) for k, v in value.items()}
     return value
+
+
+@functools.cache
+def _field_names(cls: type) -> tuple[str, ...]:
+    return tuple(f.name for f in dataclasses.fields(cls))
 
 
 def snapshot_from_record(record: Mapping[str, Any]) -> WorldSnapshot:
@@ -60,7 +74,7 @@ def _value(hint: Any, value: Any) -> Any:
         options = [a for a in typing.get_args(hint) if a is not type(None)]
         return _value(options[0], value) if len(options) == 1 else value
     if dataclasses.is_dataclass(hint):
-        return _build(hint, value)
+        return hint(*value) if isinstance(value, list) else _build(hint, value)
     if origin is tuple:
         args = typing.get_args(hint)
         item = args[0] if args else Any
