@@ -206,7 +206,8 @@ class Hud:
             self._shade.fill(palette.PAUSE_SHADE)
         surface.blit(self._shade, (0, 0))
         if frame.ended:
-            lines = [f"Lesson over: {frame.ended}"]
+            first, *more = frame.ended.split("\n")
+            lines = [f"Lesson over: {first}", *more]
         else:
             lines = [PAUSE_TEXT.get(who, f"Paused by {who}") for who in frame.paused_by]
         y = surface.get_height() // 2 - 24 * len(lines)

@@ -9,6 +9,7 @@ to SUMO."""
 from __future__ import annotations
 
 import gc
+import json
 from collections import deque
 from collections.abc import Iterable
 from dataclasses import replace
@@ -17,6 +18,7 @@ from typing import Any
 
 import pygame
 
+from citydrive.rules import verdict_title
 from citydrive.viewer.camera import DEFAULT_ZOOM
 from citydrive.viewer.frame import ViewFrame
 from citydrive.viewer.hud_state import Banner, BannerTracker, MessageTracker
@@ -34,6 +36,17 @@ PICTURE_MEMORY = 120.0
 """Frames are kept this long for the pictures of their worst moments [s]."""
 ZOOM_IN_KEYS = (pygame.K_PLUS, pygame.K_EQUALS, pygame.K_KP_PLUS)
 ZOOM_OUT_KEYS = (pygame.K_MINUS, pygame.K_KP_MINUS)
+
+
+def _verdict_line(outcome) -> str:
+    """The verdict as the end screen says it ('Incomplete, not assessed' for a lesson that
+    did not reach its route's end), from the lesson's violations.json; '' if there is none."""
+    try:
+        document = json.loads((Path(outcome.out_dir) / "violations.json").read_text())
+    except (OSError, ValueError, AttributeError, TypeError):
+        return ""
+    verdict = document.get("verdict") or {}
+    return verdict_title(verdict).capitalize() if "passed" in verdict else ""
 
 
 class ViewerListener:
@@ -164,7 +177,8 @@ class ViewerListener:
         if self.window is not None:
             gc.unfreeze()
         if self.window is not None and self.frame is not None:
-            self.draw(replace(self.frame, ended=outcome.reason, paused_by=()))
+            ended = outcome.reason + "\n" + _verdict_line(outcome)
+            self.draw(replace(self.frame, ended=ended.strip(), paused_by=()))
             self.present()
 
     # --- drawing and events ------------------------------------------------------------

@@ -44,3 +44,30 @@ def test_a_fault_open_when_the_lesson_ends_is_pictured(tmp_path):
     assert [v["rule"] for v in violations] == ["speeding"]
     assert violations[0]["t_end"] >= 69.9, "still open at the end"
     assert [p["rule"] for p in _pictures(out)] == ["speeding"]
+
+
+def test_the_end_screen_says_a_lesson_cut_short_is_not_assessed(tmp_path):
+    from citydrive.lesson.catalogue import find_lesson
+    from citydrive.lesson.loop import run_lesson
+    from citydrive.viewer.listener import ViewerListener
+    from citydrive.viewer.window import Window
+
+    class Recording(ViewerListener):
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            self.ends: list[str] = []
+
+        def draw(self, frame):
+            super().draw(frame)
+            if frame.ended:
+                self.ends.append(frame.ended)
+
+    window = Window((640, 480))
+    viewer = Recording(tmp_path, window=window)
+    spec = find_lesson("first-drive").with_overrides(duration=3.0, engine="physics")
+    try:
+        run_lesson(spec, tmp_path, listeners=[viewer])
+    finally:
+        window.close()
+    assert viewer.ends and viewer.ends[-1].endswith("\nIncomplete, not assessed")
+    assert "is up before the end of the route" in viewer.ends[-1]
