@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from citydrive.cars import load_car
 from citydrive.report.document import build_document, lesson_profile_name
 from citydrive.report.history_db import RecordResult, record_lesson
 from citydrive.report.network import load_geometry
@@ -16,6 +17,7 @@ from citydrive.report.plots import MapMarker, engine_figure, map_figure, speed_f
 from citydrive.report.report_html import Figures, render_report
 from citydrive.report.rescore import rescore
 from citydrive.report.source import read_lesson_dir
+from citydrive.report.spots import others_at, spot_figure, worst_moment
 from citydrive.report.trace import Trace
 from citydrive.rules import Profile, load_profile
 
@@ -72,6 +74,29 @@ def _write_atomic(path: Path, data: bytes) -> None:
     os.replace(partial, path)
 
 
+def _spots(source, trace: Trace, document: dict, geometry) -> dict[int, bytes]:
+    """The close map of each fault (`report.spots`)."""
+    violations = document["violations"]
+    if not violations or len(trace) == 0:
+        return {}
+    moments = [worst_moment(v) for v in violations]
+    others = others_at(source.directory, moments)
+    size = _car_size(document["car"])
+    return {
+        v["number"]: spot_figure(trace, v, geometry, others[m], size)
+        for v, m in zip(violations, moments, strict=True)
+    }
+
+
+def _car_size(name: str) -> tuple[float, float]:
+    """(length, width) of the lesson's car [m]; a compact car's if its file is gone."""
+    try:
+        car = load_car(name)
+    except ValueError:
+        return 4.4, 1.7
+    return car.length, car.width
+
+
 def build_report(
     lesson_dir: str | Path,
     profile: str | Path | Profile | None = None,
@@ -109,7 +134,10 @@ def build_report(
         drawn = map_figure(trace, document["violations"], geometry)
         markers, bounds = drawn.markers, drawn.bounds
         figures = Figures(
-            drawn.png, speed_figure(trace, document["violations"]), engine_figure(trace)
+            drawn.png,
+            speed_figure(trace, document["violations"]),
+            engine_figure(trace),
+            _spots(source, trace, document, geometry),
         )
         html_path = source.directory / REPORT_HTML
         page = render_report(document, figures, source.directory)

@@ -32,10 +32,12 @@ td.num { text-align: right; }
 .mark-blue { background: #d3e3f8; }
 .cell-hit { font-weight: bold; background: #fde9e4; }
 img.figure { max-width: 100%; height: auto; display: block; margin: 0.4em 0; }
-img.picture { max-width: 240px; height: auto; cursor: zoom-in; }
-img.picture:focus { position: fixed; inset: 2vh 2vw; max-width: 96vw; max-height: 96vh;
-                    width: auto; margin: auto; z-index: 10; cursor: zoom-out;
-                    box-shadow: 0 0 0 100vmax rgba(0, 0, 0, 0.75); outline: none; }
+img.picture, img.spot { max-width: 240px; height: auto; cursor: zoom-in; }
+img.spot { max-width: 160px; }
+img.picture:focus, img.spot:focus { position: fixed; inset: 2vh 2vw; max-width: 96vw;
+                    max-height: 96vh; width: auto; margin: auto; z-index: 10;
+                    cursor: zoom-out; box-shadow: 0 0 0 100vmax rgba(0, 0, 0, 0.75);
+                    outline: none; }
 .legend span { display: inline-block; width: 0.9em; height: 0.9em; border-radius: 50%;
                margin: 0 0.3em 0 0.9em; vertical-align: middle; }
 .legend .advice { background: #4a90d9; } .legend .minor { background: #e8a33d; }

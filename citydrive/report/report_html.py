@@ -3,7 +3,7 @@ its figures."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from html import escape
 from pathlib import Path
 from typing import Any
@@ -25,6 +25,8 @@ class Figures:
     map_png: bytes
     speed_png: bytes
     engine_png: bytes
+    spots: dict[int, bytes] = field(default_factory=dict)
+    """Fault number -> its close map (`report.spots`)."""
 
 
 def render_report(document: dict[str, Any], figures: Figures, lesson_dir: Path) -> str:
@@ -42,7 +44,7 @@ def render_report(document: dict[str, Any], figures: Figures, lesson_dir: Path) 
         "<h2>Engine speed and gear</h2>",
         image(figures.engine_png, "engine speed and gear over time"),
         "<h2>Faults</h2>",
-        _violations(document, lesson_dir),
+        _violations(document, lesson_dir, figures.spots),
         f"<h2>Marking sheet: {escape(document['profile']['title'])}</h2>",
         _grid(document),
         "<h2>For the next lesson</h2>",
@@ -134,14 +136,14 @@ def _picture(violation: dict[str, Any], lesson_dir: Path) -> str:
     return image(png, f"the moment of fault {violation['number']}", "picture", enlarge=True)
 
 
-def _violations(document: dict[str, Any], lesson_dir: Path) -> str:
+def _violations(document: dict[str, Any], lesson_dir: Path, spots: dict[int, bytes]) -> str:
     violations = document["violations"]
     if not violations:
         return "<p>No faults. Well driven.</p>"
     tr = document["profile"]["scheme"] == "tr"
     headers = ["#", "time", "place", "rule", "severity", "category"]
     headers += ["mark"] if tr else []
-    headers += ["measured", "what happened", "picture"]
+    headers += ["measured", "what happened", "the moment and the spot"]
     rows, attrs = [], []
     for v in violations:
         time = formatting.clock(v["t_start"])
@@ -156,7 +158,10 @@ def _violations(document: dict[str, Any], lesson_dir: Path) -> str:
             escape(v["category"]),
         ]
         row += [f'<span class="mark-{v["mark"]}">{v["mark"] or "-"}</span>'] if tr else []
-        row += [escape(v["evidence"]), escape(v["message"]), _picture(v, lesson_dir)]
+        spot = spots.get(v["number"])
+        alt = f"the spot of fault {v['number']}"
+        close = "" if spot is None else image(spot, alt, "spot", enlarge=True)
+        row += [escape(v["evidence"]), escape(v["message"]), _picture(v, lesson_dir) + close]
         rows.append(row)
         attrs.append(f'id="fault-{v["number"]}" data-rule="{escape(v["rule"])}"')
     legend = "".join(f'<span class="{s}"></span>{s}' for s in ("advice", *FAULT_SEVERITIES))

@@ -19,6 +19,8 @@ class Trace:
     """[m]"""
     y: np.ndarray
     """[m]"""
+    heading: np.ndarray
+    """Counter-clockwise from east [rad]."""
     speed: np.ndarray
     """[m/s]"""
     limit: np.ndarray
@@ -46,6 +48,7 @@ class Trace:
             t=column("t"),
             x=column("x"),
             y=column("y"),
+            heading=column("heading", 0.0),
             speed=speed,
             limit=column("limit"),
             rpm=column("rpm", 0.0),

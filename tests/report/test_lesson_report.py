@@ -80,7 +80,9 @@ def test_html_lists_the_numbered_faults_and_is_self_contained(lesson_copy):
     for category in ("control", "signals", "use of speed", "awareness and planning"):
         assert f"<td>{category}</td>" in html
     sources = re.findall(r'(?:src|href)="([^"]*)"', html)
-    assert len(sources) == 3 and all(s.startswith("data:image/png;base64,") for s in sources)
+    # three figures and the close map of each of the two faults, all inline
+    assert len(sources) == 5 and all(s.startswith("data:image/png;base64,") for s in sources)
+    assert html.count('class="spot"') == 2
     assert "http://" not in html and "https://" not in html
 
 

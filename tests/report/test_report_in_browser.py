@@ -86,7 +86,7 @@ def test_every_image_of_the_report_loads(lesson_copy, tmp_path):
     images = re.search(r'data-images="(\d+)"', dom)
     loaded = re.search(r'data-loaded="(\d+)"', dom)
     assert images and loaded, dom[:500]
-    assert int(images.group(1)) == 4  # map, speed, engine, the picture of fault 2
+    assert int(images.group(1)) == 6  # map, speed, engine, the picture of fault 2, two spots
     assert loaded.group(1) == images.group(1)
 
 

@@ -35,6 +35,9 @@ def test_each_fault_has_a_picture_of_its_worst_moment(tmp_path):
     assert shot["t"] < speeding["t_end"] - 1.0, "not the end of the episode"
     report = json.loads((out / "report.json").read_text())
     assert all(v.get("picture") for v in report["violations"]), "the report shows each one"
+    html = (out / "report.html").read_text()
+    for v in report["violations"]:
+        assert 'class="spot"' in html and f'alt="the spot of fault {v["number"]}"' in html
 
 
 def test_a_fault_open_when_the_lesson_ends_is_pictured(tmp_path):
