@@ -25,7 +25,7 @@ from citydrive.report.scoring import (
 )
 from citydrive.report.source import LessonSource
 from citydrive.report.trace import Trace, route_progress
-from citydrive.rules import Profile, Violation
+from citydrive.rules import Profile, Violation, load_profile
 from citydrive.rules.places import PlaceNames
 from citydrive.world.geometry import RoadGeometry
 
@@ -66,6 +66,15 @@ def lesson_violations(source: LessonSource) -> tuple[list[Violation], str]:
     return violations, origin
 
 
+def _recorded_profile(source: LessonSource) -> Profile | None:
+    """The profile the lesson's faults were recorded under, None if unknown."""
+    name = lesson_profile_name(source)
+    try:
+        return load_profile(name) if name else None
+    except ValueError:
+        return None
+
+
 def lesson_profile_name(source: LessonSource) -> str | None:
     """The profile the lesson ran under, as its files record it."""
     return source.lesson.get("profile") or (source.violations_file or {}).get("profile")
@@ -95,7 +104,8 @@ def build_document(
         violations, origin = lesson_violations(source)
     else:
         violations, origin = sorted(rescored, key=lambda v: (v.t_start, v.rule)), "rescore"
-    scored = score_violations(violations, profile)
+    recorded_under = profile if origin == "rescore" else _recorded_profile(source)
+    scored = score_violations(violations, profile, recorded_under)
     route = list(lesson.get("route_edges") or header.get("route_edges") or [])
     planned = lesson.get("duration_s")
 

@@ -55,16 +55,27 @@ class Scored:
     """Its factor in the driving score [-]."""
 
 
-def score_violations(violations: Iterable[Violation], profile: Profile) -> list[Scored]:
+def score_violations(
+    violations: Iterable[Violation], profile: Profile, recorded_under: Profile | None = None
+) -> list[Scored]:
     """Each violation with the severity, category and mark `profile` gives its rule.
 
     A rule with a fixed severity in the profile takes it; a rule whose severity is its own
-    (speeding, banded by the excess) keeps the one it was logged with.
+    (speeding, banded by the excess) keeps the one it was logged with, and so does a fault
+    the rule itself made worse than the severity of `recorded_under` (the profile it was
+    recorded under: a failure to yield that made the other brake very hard is dangerous,
+    as it was shown).
     """
     scored = []
     for violation in violations:
         setting = profile.rules.get(violation.rule)
-        if setting is not None and setting.severity is not None:
+        base = recorded_under.rules.get(violation.rule) if recorded_under else None
+        escalated = (
+            base is not None
+            and base.severity is not None
+            and SEVERITIES.index(violation.severity) > SEVERITIES.index(base.severity)
+        )
+        if setting is not None and setting.severity is not None and not escalated:
             violation = replace(violation, severity=setting.severity)
         penalty = RULE_PENALTIES.get(violation.rule, SEVERITY_PENALTIES[violation.severity])
         if violation.severity == "advice":
