@@ -1,0 +1,80 @@
+"""Each threshold pinned: just inside it no fault, just outside it a fault, so that moving
+the threshold by 20 % fails a test (`tools/mutate_thresholds.py` checks it)."""
+
+from __future__ import annotations
+
+import pytest
+from rule_snapshots import drive, leader, snap
+
+from citydrive.rules.base import LessonFacts
+from citydrive.rules.collision import CollisionRule
+from citydrive.rules.control import HarshBrakingRule
+from citydrive.rules.following import FollowingDistanceRule
+
+FACTS = LessonFacts(car_length=4.4, car_width=1.7, route_edges=("E", "F"))
+
+
+def _ticks(start: float, seconds: float) -> list[float]:
+    return [round(start + 0.1 * k, 1) for k in range(round(seconds * 10))]
+
+
+# --- harsh braking: 5 m/s² under 5 m/s, 4 between, 3.5 above 20 m/s --------------------
+
+
+def _braking(speed_before: float, deceleration: float) -> list:
+    """One tick braking at `deceleration` [m/s²] from `speed_before` [m/s]."""
+    after = speed_before - 0.1 * deceleration
+    return drive(HarshBrakingRule(FACTS), [snap(0.1, after, acceleration=-deceleration)])
+
+
+@pytest.mark.parametrize(
+    ("speed", "allowed"),
+    [(2.5, 5.0), (4.5, 5.0), (5.5, 4.0), (12.0, 4.0), (18.5, 4.0), (21.5, 3.5), (30.0, 3.5)],
+)
+def test_harsh_braking_fires_just_over_the_banded_limit(speed, allowed):
+    assert _braking(speed, allowed * 0.97) == []
+    assert [v.rule for v in _braking(speed, allowed * 1.03)] == ["harsh_braking"]
+
+
+def test_one_stop_is_one_harsh_braking_until_the_brake_eases_under_1_5():
+    rule = HarshBrakingRule(FACTS)
+    pattern = [(5.0, 5.5), (1.4, 5.0), (5.0, 4.5)]  # deceleration, speed
+    eased = [snap(0.1 * (i + 1), v, acceleration=-a) for i, (a, v) in enumerate(pattern)]
+    assert len(drive(rule, eased)) == 2
+    pattern = [(5.0, 5.5), (1.6, 5.0), (5.0, 4.5)]
+    held = [snap(0.1 * (i + 1), v, acceleration=-a) for i, (a, v) in enumerate(pattern)]
+    assert len(drive(HarshBrakingRule(FACTS), held)) == 1
+
+
+# --- following distance: under 1 s of headway, above 5 m/s, for 2 s ---------------------
+
+
+def _following(speed: float, headway: float, seconds: float = 3.0) -> list:
+    ticks = [snap(t, speed, leader=leader(speed * headway, speed)) for t in _ticks(0.1, seconds)]
+    return drive(FollowingDistanceRule(FACTS), ticks)
+
+
+def test_following_distance_fires_just_under_a_second_of_headway():
+    assert _following(12.0, 1.03) == []
+    assert [v.rule for v in _following(12.0, 0.97)] == ["following_distance"]
+
+
+def test_following_distance_rests_below_5_m_s():
+    assert _following(4.8, 0.5) == []
+    assert [v.rule for v in _following(5.2, 0.5)] == ["following_distance"]
+
+
+def test_following_distance_needs_two_seconds():
+    assert _following(12.0, 0.8, seconds=1.8) == []
+    assert [v.rule for v in _following(12.0, 0.8, seconds=2.3)] == ["following_distance"]
+
+
+# --- collision: not at fault when standing (under 0.1 m/s) ---------------------------------
+
+
+def test_a_collision_is_the_cars_fault_from_0_1_m_s():
+    def hit(speed: float) -> list:
+        return drive(CollisionRule(FACTS), [snap(0.1, speed, collisions=("bg1",))])
+
+    assert hit(0.09) == []
+    assert [v.rule for v in hit(0.11)] == ["collision"]
