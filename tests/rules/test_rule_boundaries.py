@@ -78,3 +78,38 @@ def test_a_collision_is_the_cars_fault_from_0_1_m_s():
 
     assert hit(0.09) == []
     assert [v.rule for v in hit(0.11)] == ["collision"]
+
+
+# --- indicators: on for 1 s or 30 m before a turn --------------------------------------
+
+
+def _turn_signalled_for(seconds: float, speed: float) -> list:
+    """Right indicator on `seconds` before the stop line of a right turn at `speed`."""
+    from rule_snapshots import entry, in_junction, leaving
+
+    from citydrive.physics import Controls
+    from citydrive.rules.signalling import IndicatorRule
+
+    rule = IndicatorRule(FACTS)
+    decided = []
+    line = 5.0
+    for t in _ticks(0.1, 6.0):
+        on = t >= round(line - seconds, 1) - 1e-9
+        controls = Controls(indicator="right" if on else "off")
+        s = snap(t, speed, odometer=speed * t)
+        if abs(t - line) < 1e-9:
+            s = in_junction(t, speed, junction_entry=entry("M", direction="r"), odometer=speed * t)
+        elif abs(t - (line + 0.5)) < 1e-9:
+            s = snap(t, speed, lane_id="F_0", edge_id="F", junction_exit=leaving("r"))
+        decided += [e.violation for e in rule.check(s, controls) if e.final]
+    return decided
+
+
+def test_an_indicator_must_be_on_a_second_before_a_turn():
+    assert _turn_signalled_for(1.1, 8.0) == []
+    assert [v.rule for v in _turn_signalled_for(0.9, 8.0)] == ["indicator"]
+
+
+def test_or_thirty_metres_before_it():
+    assert _turn_signalled_for(0.8, 40.0) == []  # 32 m
+    assert [v.rule for v in _turn_signalled_for(0.7, 40.0)] == ["indicator"]  # 28 m
