@@ -113,3 +113,22 @@ def test_an_indicator_must_be_on_a_second_before_a_turn():
 def test_or_thirty_metres_before_it():
     assert _turn_signalled_for(0.8, 40.0) == []  # 32 m
     assert [v.rule for v in _turn_signalled_for(0.7, 40.0)] == ["indicator"]  # 28 m
+
+
+# --- hesitation: under 40 % of the allowed speed for 10 s --------------------------------
+
+
+def _slow_for(seconds: float) -> list:
+    from rule_snapshots import snap as at
+
+    from citydrive.rules.control import HesitationRule
+
+    moving = [at(t, 10.0) for t in _ticks(0.1, 3.0)]
+    slow = [at(t, 1.0) for t in _ticks(3.1, seconds)]
+    back = [at(t, 10.0) for t in _ticks(3.1 + seconds, 3.0)]
+    return drive(HesitationRule(FACTS), moving + slow + back)
+
+
+def test_hesitation_needs_ten_seconds_too_slow():
+    assert _slow_for(9.5) == []
+    assert [v.rule for v in _slow_for(10.6)] == ["hesitation"]
