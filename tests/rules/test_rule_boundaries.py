@@ -132,3 +132,20 @@ def _slow_for(seconds: float) -> list:
 def test_hesitation_needs_ten_seconds_too_slow():
     assert _slow_for(9.5) == []
     assert [v.rule for v in _slow_for(10.6)] == ["hesitation"]
+
+
+# --- speeding bands: serious over 30 % above the limit, dangerous over 50 % ---------------
+
+
+@pytest.mark.parametrize(
+    ("peak_kmh", "severity"),
+    [(64.0, "minor"), (66.5, "serious"), (74.0, "serious"), (76.5, "dangerous")],
+)
+def test_speeding_severity_bands_on_a_50_road(peak_kmh, severity):
+    from citydrive.rules.speeding import SpeedingRule
+
+    kmh = 1 / 3.6
+    fast = [snap(t, peak_kmh * kmh) for t in _ticks(0.1, 3.0)]
+    back = [snap(t, 45.0 * kmh) for t in _ticks(3.1, 2.0)]
+    (found,) = drive(SpeedingRule(FACTS), fast + back)
+    assert found.severity == severity
