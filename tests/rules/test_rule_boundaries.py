@@ -149,3 +149,54 @@ def test_speeding_severity_bands_on_a_50_road(peak_kmh, severity):
     back = [snap(t, 45.0 * kmh) for t in _ticks(3.1, 2.0)]
     (found,) = drive(SpeedingRule(FACTS), fast + back)
     assert found.severity == severity
+
+
+# --- lane keeping: off the lane centre by more than 0.6 m, above 3 m/s ---------------------
+
+
+def _drifting(offset: float, speed: float = 10.0, heading: float = 0.0) -> list:
+    from citydrive.rules.lane_rules import LaneKeepingRule
+
+    drifted = [
+        snap(t, speed, lateral_offset=offset, heading_error=heading) for t in _ticks(0.1, 3.0)
+    ]
+    centred = [snap(t, speed) for t in _ticks(3.1, 2.0)]
+    return drive(LaneKeepingRule(FACTS), drifted + centred)
+
+
+def test_lane_keeping_fires_just_beyond_0_6_m_off_centre():
+    assert _drifting(0.57) == []
+    assert [v.rule for v in _drifting(0.63)] == ["lane_keeping"]
+
+
+def test_lane_keeping_rests_below_3_m_s():
+    assert _drifting(1.0, speed=2.8) == []
+    assert [v.rule for v in _drifting(1.0, speed=3.2)] == ["lane_keeping"]
+
+
+def test_lane_keeping_fires_on_a_heading_over_0_5_rad_to_the_lane():
+    assert _drifting(0.0, heading=0.47) == []
+    assert [v.rule for v in _drifting(0.0, heading=0.53)] == ["lane_keeping"]
+
+
+# --- stopping in a junction: standing 2 s with the way clear --------------------------------
+
+
+def _standing_in_junction(seconds: float, speed: float = 0.0) -> list:
+    from rule_snapshots import in_junction
+
+    from citydrive.rules.junctions import JunctionStopRule
+
+    inside = [in_junction(t, speed) for t in _ticks(0.1, seconds)]
+    out = [snap(t, 5.0) for t in _ticks(0.1 + seconds, 1.0)]
+    return drive(JunctionStopRule(FACTS), inside + out)
+
+
+def test_stopping_in_a_junction_counts_after_two_seconds():
+    assert _standing_in_junction(1.85) == []
+    assert [v.rule for v in _standing_in_junction(2.3)] == ["stop_in_junction"]
+
+
+def test_creeping_in_a_junction_under_0_5_m_s_is_standing():
+    assert [v.rule for v in _standing_in_junction(3.0, speed=0.45)] == ["stop_in_junction"]
+    assert _standing_in_junction(3.0, speed=0.55) == []
