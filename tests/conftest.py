@@ -14,7 +14,6 @@ SUMO_HINTS = (
     "citydrive.cli.main import main",
     "build_network",
     "bare_run",
-    "tools/",
 )
 """Text in a test module that means it starts SUMO."""
 SUMO_FIXTURES = frozenset({"lesson_run", "lesson_copy"})
