@@ -200,3 +200,44 @@ def test_stopping_in_a_junction_counts_after_two_seconds():
 def test_creeping_in_a_junction_under_0_5_m_s_is_standing():
     assert [v.rule for v in _standing_in_junction(3.0, speed=0.45)] == ["stop_in_junction"]
     assert _standing_in_junction(3.0, speed=0.55) == []
+
+
+# --- leaving the route: 2 s off it ---------------------------------------------------------
+
+
+def test_leaving_the_route_counts_after_two_seconds_off_it():
+    from citydrive.rules.control import RouteRule
+
+    def off_for(seconds: float) -> list:
+        rule = RouteRule(FACTS)
+        ticks = [snap(t, 8.0) for t in _ticks(0.1, 1.0)]
+        ticks += [snap(t, 8.0, edge_id="X", lane_id="X_0") for t in _ticks(1.1, seconds)]
+        ticks += [snap(t, 8.0) for t in _ticks(1.1 + seconds, 1.0)]
+        decided = []
+        for s in ticks:
+            decided += [e.violation for e in rule.check(s, None) if e.final]
+        return decided
+
+    assert off_for(1.85) == []
+    assert [v.rule for v in off_for(2.3)] == ["off_route"]
+
+
+# --- wrong way: facing against the lane (over 120 degrees) for a second --------------------
+
+
+def _against(heading_deg: float, seconds: float = 2.0) -> list:
+    import math
+
+    from citydrive.rules.lane_rules import WrongWayRule
+
+    ahead = [snap(t, 8.0) for t in _ticks(0.1, 1.0)]
+    wrong = [snap(t, 8.0, heading_error=math.radians(heading_deg)) for t in _ticks(1.1, seconds)]
+    back = [snap(t, 8.0) for t in _ticks(1.1 + seconds, 2.0)]
+    return drive(WrongWayRule(FACTS), ahead + wrong + back)
+
+
+def test_wrong_way_needs_a_heading_over_120_degrees_for_a_second():
+    assert _against(175.0, seconds=0.85) == []
+    assert [v.rule for v in _against(175.0, seconds=1.3)] == ["wrong_way"]
+    assert _against(115.0) == []
+    assert [v.rule for v in _against(125.0)] == ["wrong_way"]
