@@ -237,7 +237,7 @@ def _against(heading_deg: float, seconds: float = 2.0) -> list:
 
 
 def test_wrong_way_needs_a_heading_over_120_degrees_for_a_second():
-    assert _against(175.0, seconds=0.85) == []
+    assert _against(175.0, seconds=0.95) == []
     assert [v.rule for v in _against(175.0, seconds=1.3)] == ["wrong_way"]
     assert _against(115.0) == []
     assert [v.rule for v in _against(125.0)] == ["wrong_way"]
