@@ -29,7 +29,7 @@ from citydrive.lesson.log import LessonLog
 from citydrive.lesson.records import message_events, tick_record, write_json
 from citydrive.lesson.spec import LessonFileError, LessonSpec
 from citydrive.lesson.world_log import WorldLog
-from citydrive.rules import RuleBook, judge, load_profile
+from citydrive.rules import RuleBook, Verdict, judge, load_profile
 from citydrive.units import to_kmh
 from citydrive.world import CityError, RoadGeometry, turnaround
 from citydrive.world.drive_graph import TURNAROUNDS
@@ -80,6 +80,8 @@ class LessonOutcome:
     """True when the lesson's time ran out before the end of the route."""
     open_at_end: tuple = ()
     """Violations still open when the lesson ended, decided then (`rules.Violation`)."""
+    verdict: Verdict | None = None
+    """The verdict written to violations.json; None if the lesson ended before it."""
 
 
 def resolve_route(spec: LessonSpec, geometry: RoadGeometry, car: CarSpec) -> list[str]:
@@ -176,6 +178,7 @@ def run_lesson(
     t, reason, completed = 0.0, "", False
     city_notes: tuple[str, ...] = ()
     open_at_end: tuple = ()
+    verdict: Verdict | None = None
     state = snapshot = None
     try:
         city = City(
@@ -280,7 +283,9 @@ def run_lesson(
         )
     distance = 0.0 if state is None else state.odometer
     timed_out = reason.startswith(TIME_UP)
-    outcome = LessonOutcome(t, distance, completed, reason, out_dir, times, timed_out, open_at_end)
+    outcome = LessonOutcome(
+        t, distance, completed, reason, out_dir, times, timed_out, open_at_end, verdict
+    )
     write_json(
         out_dir / "summary.json",
         {

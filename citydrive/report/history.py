@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from citydrive.report.history_db import open_history
-from citydrive.rules import NOT_ASSESSED
+from citydrive.rules import verdict_title
 
 FAULTS = ("minor", "serious", "dangerous")
 """Severities counted as faults."""
@@ -47,10 +47,8 @@ class LessonEntry:
 
     @property
     def verdict_title(self) -> str:
-        """'passed', 'failed' or 'incomplete, not assessed'."""
-        if not self.assessed:
-            return NOT_ASSESSED
-        return "passed" if self.passed else "failed"
+        """'passed', 'failed' or 'incomplete, not assessed' (`rules.verdict_title`)."""
+        return verdict_title({"assessed": self.assessed, "passed": self.passed})
 
     @property
     def date(self) -> str:

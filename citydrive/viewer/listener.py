@@ -9,7 +9,6 @@ to SUMO."""
 from __future__ import annotations
 
 import gc
-import json
 from collections import deque
 from collections.abc import Iterable
 from dataclasses import replace
@@ -40,13 +39,9 @@ ZOOM_OUT_KEYS = (pygame.K_MINUS, pygame.K_KP_MINUS)
 
 def _verdict_line(outcome) -> str:
     """The verdict as the end screen says it ('Incomplete, not assessed' for a lesson that
-    did not reach its route's end), from the lesson's violations.json; '' if there is none."""
-    try:
-        document = json.loads((Path(outcome.out_dir) / "violations.json").read_text())
-    except (OSError, ValueError, AttributeError, TypeError):
-        return ""
-    verdict = document.get("verdict") or {}
-    return verdict_title(verdict).capitalize() if "passed" in verdict else ""
+    did not reach its route's end); '' if the lesson ended before it was judged."""
+    verdict = getattr(outcome, "verdict", None)
+    return "" if verdict is None else verdict_title(verdict.to_dict()).capitalize()
 
 
 class ViewerListener:
