@@ -44,7 +44,7 @@ def main() -> None:
         "city: simulationStep": times.city_step,
         "snapshot": times.snapshot,
         "rule book": times.rules,
-        "log": times.log,
+        "log (lesson and world logs)": times.listeners,
     }
     ticks = max(times.ticks, 1)
     ours = {
@@ -53,7 +53,7 @@ def main() -> None:
         "move": times.city_move,
         "snapshot": times.snapshot,
         "rules": times.rules,
-        "log": times.log,
+        "log": times.listeners,  # the lesson's only listener here writes its logs
     }
     step_ms = 1e3 * times.city_step / ticks
     rooms_ms = 1e3 * sum(ours.values()) / ticks

@@ -6,23 +6,24 @@ import json
 from pathlib import Path
 from typing import Any
 
+from citydrive.lesson.listeners import TickReport
 
-def tick_record(
-    t: float, state, controls, snapshot, warnings, violations, messages, drills=()
-) -> dict[str, Any]:
-    """One tick as the log keeps it: pose, motion, controls, road, and what happened
-    (`drills`: the events of the instructor's drills placed this tick)."""
+
+def tick_record(tick: TickReport) -> dict[str, Any]:
+    """One tick as the lesson log keeps it: pose, motion, controls and road, rounded, and
+    what happened (junctions, collisions, warnings, violations, messages, drills)."""
+    state, controls, snapshot = tick.state, tick.controls, tick.snapshot
     events = snapshot_events(snapshot)
     events += [
         {"type": "warning", "rule": w.rule, "severity": w.severity, "message": w.message}
-        for w in warnings
+        for w in tick.warnings
     ]
-    events += [{"type": "violation", **v.to_dict()} for v in violations]
-    events += message_events(messages)
-    events += list(drills)
+    events += [{"type": "violation", **v.to_dict()} for v in tick.violations]
+    events += message_events(tick.messages)
+    events += list(tick.drills)
     stop = snapshot.next_stop
     return {
-        "t": t,
+        "t": tick.t,
         "x": round(state.x, 3),
         "y": round(state.y, 3),
         "heading": round(state.heading, 5),

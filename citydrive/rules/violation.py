@@ -5,8 +5,29 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
+from citydrive.json_schema import NUMBER, OPT_NUMBER, OPT_STRING, STRING, object_schema
+
 SEVERITIES = ("advice", "minor", "serious", "dangerous")
 """From least to most severe."""
+
+VIOLATION_RECORD_SCHEMA = object_schema(
+    {
+        "rule": STRING,
+        "severity": {"enum": list(SEVERITIES)},
+        "t_start": NUMBER,
+        "t_end": NUMBER,
+        "x": NUMBER,
+        "y": NUMBER,
+        "edge": OPT_STRING,
+        "lane": OPT_STRING,
+        "measured": OPT_NUMBER,
+        "threshold": OPT_NUMBER,
+        "context": {"type": "object"},
+        "message": STRING,
+    }
+)
+"""JSON Schema of `Violation.to_dict`: a violation as `violations.json` and the server's
+stream carry it; the report's violations extend it."""
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import Any, TextIO
 
 from citydrive.lesson.drills import DRILLS
-from citydrive.units import KMH_PER_M_S
+from citydrive.units import KMH_PER_M_S, RPM
 
 HELP = (
     "type a line and press Enter to send it to the candidate; "
@@ -66,13 +66,16 @@ def _kmh(value: float | None) -> str:
 
 def status_line(tick: dict[str, Any]) -> str:
     """One line about the car now: time, speed, limit, gear, rpm and road."""
-    speed, limit = tick["speed"], tick["road"]["limit"]
+    snapshot = tick["snapshot"]
+    ego = snapshot["ego"]
+    speed, limit = ego["speed"], snapshot["speed_limit"]
     over = limit is not None and speed > limit + 0.5
-    gear = {-1: "R", 0: "N"}.get(tick["gear"], str(tick["gear"]))
-    road = tick["road"]["edge"] or "off the road"
+    gear = {-1: "R", 0: "N"}.get(ego["gear"], str(ego["gear"]))
+    road = snapshot["edge_id"] or "off the road"
+    rpm = ego["engine_speed"] / RPM
     return (
         f"t={tick['t']:7.1f} s  {speed * KMH_PER_M_S:5.1f} km/h  limit {_kmh(limit)} km/h"
-        f"{'  OVER' if over else '      '}  gear {gear:>2}  {tick['rpm']:5.0f} rpm  {road}"
+        f"{'  OVER' if over else '      '}  gear {gear:>2}  {rpm:5.0f} rpm  {road}"
     )
 
 
@@ -88,7 +91,7 @@ def event_lines(tick: dict[str, Any]) -> list[str]:
         for w in tick["warnings"]
     ]
     lines += [
-        f"t={t:7.1f} s  {'note' if m['note'] else 'message':<9} {m['from']}: {m['text']}"
+        f"t={t:7.1f} s  {'note' if m['note'] else 'message':<9} {m['source']}: {m['text']}"
         for m in tick["messages"]
     ]
     return lines

@@ -21,8 +21,9 @@ from typing import Any
 from citydrive.lesson.drills import DRILLS
 from citydrive.units import KMH_PER_M_S
 
-VERSION = 1
-"""Version of the JSON stream; every JSON line carries it as ``"v"``."""
+VERSION = 2
+"""Version of the JSON stream; every JSON line carries it as ``"v"``. Version 2: a tick is
+the lesson's record of a tick (`TickReport.to_record`)."""
 MAX_LINE = 4096
 """Longest line a client may send, without its newline [bytes]."""
 PAPER, JSON = "paper", "json"
@@ -97,85 +98,10 @@ def parse_paper_line(line: str) -> tuple[float, float, float, float]:
 
 
 def json_tick(tick: Any) -> dict[str, Any]:
-    """The whole tick as the JSON stream carries it (SI units: m, m/s, rad, s)."""
-    state, controls, snap = tick.state, tick.controls, tick.snapshot
-    return {
-        "v": VERSION,
-        "type": "tick",
-        "t": tick.t,
-        "pose": _pose(state),
-        "speed": round(state.speed, 4),
-        "rpm": round(state.rpm, 1),
-        "gear": state.gear,
-        "engine_running": state.engine_running,
-        "odometer": round(state.odometer, 2),
-        "controls": {
-            "steer": round(controls.steer, 4),
-            "throttle": round(controls.throttle, 4),
-            "brake": round(controls.brake, 4),
-            "clutch": round(controls.clutch, 4),
-            "indicator": controls.indicator,
-        },
-        "road": {
-            "lane": snap.lane_id,
-            "edge": snap.edge_id,
-            "in_junction": snap.in_junction,
-            "lane_pos": _maybe(snap.lane_pos, 3),
-            "limit": _maybe(snap.speed_limit, 3),
-        },
-        "leader": _leader(snap.leader),
-        "next_signal": _next_signal(snap.next_signal),
-        "nearby": [{**_pose(v), **_vehicle(v)} for v in snap.nearby],
-        "signals": dict(snap.signals),
-        "collisions": list(snap.collisions),
-        "warnings": [
-            {
-                "t": w.t,
-                "rule": w.rule,
-                "severity": w.severity,
-                "message": w.message,
-                "escalated": w.escalated,
-            }
-            for w in tick.warnings
-        ],
-        "violations": [v.to_dict() for v in tick.violations],
-        "messages": [{"text": m.text, "from": m.source, "note": m.note} for m in tick.messages],
-    }
-
-
-def _pose(thing: Any) -> dict[str, float]:
-    return {"x": round(thing.x, 3), "y": round(thing.y, 3), "heading": round(thing.heading, 5)}
-
-
-def _vehicle(vehicle: Any) -> dict[str, Any]:
-    return {
-        "id": vehicle.id,
-        "speed": round(vehicle.speed, 3),
-        "length": vehicle.length,
-        "width": vehicle.width,
-        "signals": vehicle.signals,
-    }
-
-
-def _leader(leader: Any) -> dict[str, Any] | None:
-    if leader is None:
-        return None
-    return {"id": leader.vehicle_id, "gap": round(leader.gap, 2), "speed": round(leader.speed, 3)}
-
-
-def _next_signal(signal: Any) -> dict[str, Any] | None:
-    if signal is None:
-        return None
-    return {
-        "tls": signal.tls_id,
-        "link_index": signal.link_index,
-        "distance": round(signal.distance, 2),
-        "state": signal.state,
-    }
-
-
-def _maybe(value: float | None, decimals: int) -> float | None:
-    return None if value is None else round(value, decimals)
+    """The whole tick as the JSON stream carries it: the lesson's one record of a tick
+    (`TickReport.to_record`: the snapshot and controls exactly as the rules saw them, SI
+    units), with the line's version and type."""
+    return {"v": VERSION, "type": "tick", **tick.to_record()}
 
 
 def hello_message(fmt: str, peer: str, lesson: dict[str, Any] | None, queue_lines: int) -> dict:

@@ -14,13 +14,8 @@ from collections import deque
 from collections.abc import Iterator
 from typing import Any
 
-from citydrive.cars.spec import RPM_TO_RAD_PER_S
-from citydrive.lesson.control import InstructorMessage
 from citydrive.lesson.listeners import TickReport
-from citydrive.physics.types import Controls, VehicleState
-from citydrive.rules import Violation, Warning
 from citydrive.server.protocol import JSON, MAX_LINE, PAPER, VERSION
-from citydrive.world.snapshot import Leader, NearbyVehicle, NextSignal, WorldSnapshot
 
 MAX_SERVER_LINE = 1 << 20
 """Longest line accepted from the server [bytes]."""
@@ -256,79 +251,6 @@ class RemoteFeed:
 
 
 def tick_report(message: dict[str, Any]) -> TickReport:
-    """A decoded JSON tick as the `TickReport` the in-process view gets: the ego's
-    `VehicleState` (pose, speed, rpm, gear), `Controls`, a `WorldSnapshot` (lane, edge,
-    speed limit, leader, next signal, nearby vehicles, signal states, collisions), the
-    warnings, violations and instructor messages. `record` is the JSON tick itself.
-
-    Fields the stream does not carry are None in the snapshot (lateral offset, heading
-    error, lane width, next stop, junction entry and exit).
-    """
-    pose, road, controls = message["pose"], message["road"], message["controls"]
-    state = VehicleState(
-        x=pose["x"],
-        y=pose["y"],
-        heading=pose["heading"],
-        speed=message["speed"],
-        engine_speed=message["rpm"] * RPM_TO_RAD_PER_S,
-        gear=message["gear"],
-        engine_running=message["engine_running"],
-        odometer=message["odometer"],
-    )
-    leader, signal = message.get("leader"), message.get("next_signal")
-    snapshot = WorldSnapshot(
-        t=message["t"],
-        ego=state,
-        lane_id=road["lane"],
-        edge_id=road["edge"],
-        in_junction=road["in_junction"],
-        lane_pos=road["lane_pos"],
-        lateral_offset=None,
-        heading_error=None,
-        lane_width=None,
-        speed_limit=road["limit"],
-        next_stop=None,
-        next_signal=None
-        if signal is None
-        else NextSignal(signal["tls"], signal["link_index"], signal["distance"], signal["state"]),
-        junction_entry=None,
-        junction_exit=None,
-        leader=None if leader is None else Leader(leader["id"], leader["gap"], leader["speed"]),
-        nearby=tuple(
-            NearbyVehicle(
-                v["id"],
-                v["x"],
-                v["y"],
-                v["heading"],
-                v["speed"],
-                v["length"],
-                v["width"],
-                v["signals"],
-            )
-            for v in message["nearby"]
-        ),
-        collisions=tuple(message["collisions"]),
-        signals=dict(message["signals"]),
-    )
-    return TickReport(
-        t=message["t"],
-        state=state,
-        controls=Controls(
-            steer=controls["steer"],
-            throttle=controls["throttle"],
-            brake=controls["brake"],
-            clutch=controls["clutch"],
-            indicator=controls["indicator"],
-        ),
-        snapshot=snapshot,
-        warnings=tuple(
-            Warning(w["t"], w["rule"], w["severity"], w["message"], w.get("escalated", False))
-            for w in message["warnings"]
-        ),
-        violations=tuple(Violation(**v) for v in message["violations"]),
-        messages=tuple(
-            InstructorMessage(m["text"], source=m["from"], note=m["note"])
-            for m in message["messages"]
-        ),
-        record=message,
-    )
+    """A decoded JSON tick as the `TickReport` the in-process listeners got: the same
+    snapshot, controls, warnings, violations and instructor messages, exactly."""
+    return TickReport.from_record(message)

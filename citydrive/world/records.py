@@ -3,7 +3,8 @@ data and back, exactly — every float as Python writes it, so a recorded lesson
 gives the rule book the very values it had live.
 
 The codec follows the dataclasses' own fields and type hints: nested snapshot parts,
-tuples of them, mappings and optional fields; nothing to keep in step by hand.
+tuples of them, mappings and optional fields; nothing to keep in step by hand. So does the
+JSON Schema of a record (`record_schema`), which the server's stream publishes.
 """
 
 from __future__ import annotations
@@ -84,3 +85,46 @@ def _value(hint: Any, value: Any) -> Any:
     if hint is float and isinstance(value, int):
         return float(value)
     return value
+
+
+_PLAIN_SCHEMAS = {
+    float: {"type": "number"},
+    int: {"type": "integer"},
+    bool: {"type": "boolean"},
+    str: {"type": "string"},
+}
+
+
+def record_schema(hint: Any) -> dict[str, Any]:
+    """The JSON Schema of what `to_record` writes for a value of type `hint` (a dataclass
+    such as `WorldSnapshot`, or a type hint of one of its fields)."""
+    if hint in _PLAIN_SCHEMAS:
+        return dict(_PLAIN_SCHEMAS[hint])
+    origin = typing.get_origin(hint)
+    if origin is typing.Literal:
+        return {"enum": list(typing.get_args(hint))}
+    if origin in (typing.Union, types.UnionType):
+        options = [a for a in typing.get_args(hint) if a is not type(None)]
+        inner = record_schema(options[0]) if len(options) == 1 else {}
+        return {"oneOf": [{"type": "null"}, inner]}
+    if dataclasses.is_dataclass(hint):
+        hints = _hints(hint)
+        fields = {name: record_schema(hints[name]) for name in _field_names(hint)}
+        if hint in ROWS:
+            return {"type": "array", "prefixItems": list(fields.values()), "items": False}
+        return {
+            "type": "object",
+            "properties": fields,
+            "required": list(fields),
+            "additionalProperties": False,
+        }
+    if origin is tuple:
+        args = typing.get_args(hint)
+        return {"type": "array", "items": record_schema(args[0]) if args else {}}
+    if origin in (Mapping, dict) or hint in (Mapping, dict):
+        args = typing.get_args(hint)
+        return {
+            "type": "object",
+            "additionalProperties": record_schema(args[1]) if args else {},
+        }
+    return {}

@@ -13,7 +13,7 @@ import pytest
 from citydrive.cars import load_car
 from citydrive.city.sumo_process import sumo_binary
 from citydrive.city.traffic import without_departures_from
-from citydrive.lesson.loop import _network_notices
+from citydrive.lesson.prepare import network_notices
 from citydrive.world import CityError, RoadGeometry
 from citydrive.world.drive_graph import TURNAROUNDS, turn_angle
 from citydrive.world.route_path import RoutePath, path_turn_radius
@@ -165,7 +165,7 @@ def test_traffic_lights_with_phases_of_1000_s_are_named_at_the_start(tmp_path):
         "--tls.cycle.time",
         "2400",
     )
-    notices = _network_notices(slow)
+    notices = network_notices(slow)
     assert notices and all("longer than 300 s" in n for n in notices)
     assert any(tls in notices[0] for tls, _ in slow.long_signal_phases(300.0))
     quick = _netgenerate(
@@ -177,7 +177,7 @@ def test_traffic_lights_with_phases_of_1000_s_are_named_at_the_start(tmp_path):
         "--default-junction-type",
         "traffic_light",
     )
-    assert _network_notices(quick) == []
+    assert network_notices(quick) == []
 
 
 def test_no_background_trip_departs_from_a_route_road(tmp_path):

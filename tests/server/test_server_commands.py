@@ -172,5 +172,5 @@ def test_a_drill_asked_by_a_client_is_placed_and_its_outcome_comes_back(tmp_path
     assert [(d["kind"], d["placed"]) for d in drills] == [("amber", False)]
     assert drills[0]["from"].startswith("client:127.0.0.1:")
     notes = [m for tick in client.json_lines("tick") for m in tick["messages"] if m["note"]]
-    assert notes and notes[0]["from"] == "citydrive" and "not placed" in notes[0]["text"]
+    assert notes and notes[0]["source"] == "citydrive" and "not placed" in notes[0]["text"]
     client.close()

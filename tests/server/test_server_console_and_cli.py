@@ -33,16 +33,18 @@ from citydrive.server.console import (
 )
 from citydrive.server.protocol import end_message, error_message, parse_paper_line, pause_message
 from citydrive.server.stream import StreamClient
+from citydrive.units import RPM
 
 
 def _tick(t=12.3, speed=15.0, limit=13.889, gear=3, edge="J4_J1", **events):
     return {
         "type": "tick",
         "t": t,
-        "speed": speed,
-        "rpm": 2150.4,
-        "gear": gear,
-        "road": {"edge": edge, "limit": limit},
+        "snapshot": {
+            "ego": {"speed": speed, "engine_speed": 2150.4 * RPM, "gear": gear},
+            "speed_limit": limit,
+            "edge_id": edge,
+        },
         "violations": events.get("violations", []),
         "warnings": events.get("warnings", []),
         "messages": events.get("messages", []),
@@ -61,7 +63,7 @@ def test_events_and_server_lines():
     tick = _tick(
         violations=[{"severity": "serious", "rule": "speeding", "message": "62 km/h in a 50"}],
         warnings=[{"severity": "minor", "message": "slow down"}],
-        messages=[{"note": True, "from": "client:127.0.0.1:9", "text": "late braking"}],
+        messages=[{"note": True, "source": "client:127.0.0.1:9", "text": "late braking"}],
     )
     assert event_lines(tick) == [
         "t=   12.3 s  VIOLATION SERIOUS   speeding: 62 km/h in a 50",
@@ -170,7 +172,7 @@ def test_citydrive_client_json_with_a_count(tmp_path, capsys):
     runner.join(5.0)
     assert status == [0]
     lines = capsys.readouterr().out.splitlines()
-    assert len(lines) == 7 and all(line.startswith('{"v":1,"type":"tick"') for line in lines)
+    assert len(lines) == 7 and all(line.startswith('{"v":2,"type":"tick"') for line in lines)
 
 
 def test_serve_options_start_a_server(capsys):

@@ -92,7 +92,7 @@ def test_greetings():
     assert parse_greeting(b"json\r").format == JSON
     token = parse_greeting(b"TOKEN s3cret")
     assert token.format is None and token.token == "s3cret"
-    hello = parse_greeting(b'{"hello": {"format": "json", "version": 1, "token": "t"}}')
+    hello = parse_greeting(b'{"hello": {"format": "json", "version": 2, "token": "t"}}')
     assert (hello.format, hello.token, hello.hello) == (JSON, "t", True)
     assert parse_greeting(b'{"hello": {"format": "paper"}}').format == PAPER
     other = parse_greeting(b"Good morning")
@@ -104,7 +104,7 @@ def test_greetings():
     command = parse_greeting(b'{"cmd": "pause"}')
     assert command.format == PAPER and command.first_line == b'{"cmd": "pause"}'
     with pytest.raises(LineError, match="version"):
-        parse_greeting(b'{"hello": {"version": 2}}')
+        parse_greeting(b'{"hello": {"version": 1}}')
     with pytest.raises(LineError, match="format"):
         parse_greeting(b'{"hello": {"format": "xml"}}')
 
@@ -121,14 +121,14 @@ def test_control_lines_validate_against_the_schema():
     ):
         assert validate(message) == [], message
     assert set(MESSAGE_TYPES) == {"tick", "hello", "ack", "error", "pause", "end"}
-    assert SCHEMA["oneOf"] and SCHEMA["$defs"]["tick"]["properties"]["v"] == {"const": 1}
+    assert SCHEMA["oneOf"] and SCHEMA["$defs"]["tick"]["properties"]["v"] == {"const": 2}
 
 
 def test_the_validator_finds_faults():
-    faults = validate({"v": 2, "type": "ack", "cmd": 5})
+    faults = validate({"v": 1, "type": "ack", "cmd": 5})
     assert any("$.v" in f for f in faults)
     assert any("$.cmd" in f for f in faults)
-    assert any("missing 't'" in f for f in faults)
+    assert any("missing key 't'" in f for f in faults)
     assert validate({"v": 1, "type": "nonsense"}) != []
     assert validate([1]) != []
     end = end_message("r", None, None, -1, 0)

@@ -38,7 +38,7 @@ def test_paper_lines_match_the_lesson_log_tick_for_tick(tmp_path):
     port = server.address[1]
     named = RawClient(port, b"PAPER\n")
     silent = RawClient(port)  # the paper's client: never writes, gets the paper stream
-    json_hello = RawClient(port, b'{"hello": {"format": "paper", "version": 1}}\n')
+    json_hello = RawClient(port, b'{"hello": {"format": "paper", "version": 2}}\n')
     wait_until(
         lambda: streaming_clients(server, "paper") == 3, GREETING_WAIT + 3.0, "paper clients"
     )
@@ -83,21 +83,24 @@ def test_json_lines_validate_and_carry_the_whole_tick(tmp_path):
     messages = client.json_lines()
     for message in messages:
         assert validate(message) == [], message
-        assert message["v"] == 1
+        assert message["v"] == 2
     hellos = client.json_lines("hello")
     assert len(hellos) == 2 and hellos[1]["lesson"]["name"] == spec.name
     assert hellos[1]["lesson"]["route"] == list(recorder.info.route)
     ticks = client.json_lines("tick")
     assert [m["t"] for m in ticks] == [tick["t"] for tick in log.ticks]
     for message, tick in zip(ticks, log.ticks, strict=True):
-        assert message["pose"]["x"] == tick["x"] and message["pose"]["y"] == tick["y"]
-        assert message["speed"] == tick["speed"] and message["rpm"] == tick["rpm"]
-        assert message["gear"] == tick["gear"] and message["road"]["lane"] == tick["lane"]
+        ego = message["snapshot"]["ego"]
+        assert (round(ego["x"], 3), round(ego["y"], 3)) == (tick["x"], tick["y"])
+        assert round(ego["speed"], 4) == tick["speed"] and ego["gear"] == tick["gear"]
+        assert message["snapshot"]["lane_id"] == tick["lane"]
+        assert message["controls"]["indicator"] == tick["indicator"]
         logged = [e for e in tick["events"] if e["type"] == "violation"]
         assert [v["rule"] for v in message["violations"]] == [v["rule"] for v in logged]
     assert any(m["violations"] for m in ticks), "the speeding knob should be judged"
     assert any(m["warnings"] for m in ticks)
-    assert any(m["nearby"] for m in ticks) and any(m["signals"] for m in ticks)
+    snapshots = [m["snapshot"] for m in ticks]
+    assert any(s["nearby"] for s in snapshots) and any(s["signals"] for s in snapshots)
     assert messages[-1]["type"] == "end" and messages[-1]["reason"] == outcome.reason
 
 
@@ -124,29 +127,13 @@ def test_stream_client_decodes_a_live_stream_into_tick_reports(tmp_path):
     for message, original in zip(received, recorder.ticks, strict=True):
         report = tick_report(message)
         assert report.t == original.t
-        state, ego = report.state, original.state
-        assert (state.x, state.y, state.heading) == pytest.approx(
-            (ego.x, ego.y, ego.heading), abs=1e-3
-        )
-        assert state.speed == pytest.approx(ego.speed, abs=1e-4)
-        assert state.rpm == pytest.approx(ego.rpm, abs=0.06)
-        assert state.gear == ego.gear
-        snap, world = report.snapshot, original.snapshot
-        assert (snap.lane_id, snap.edge_id) == (world.lane_id, world.edge_id)
-        assert snap.speed_limit == pytest.approx(world.speed_limit, abs=1e-3)
-        assert dict(snap.signals) == dict(world.signals)
-        assert [v.id for v in snap.nearby] == [v.id for v in world.nearby]
-        for mine, theirs in zip(snap.nearby, world.nearby, strict=True):
-            assert (mine.x, mine.y, mine.heading) == pytest.approx(
-                (theirs.x, theirs.y, theirs.heading), abs=1e-3
-            )
-            assert (mine.length, mine.width) == (theirs.length, theirs.width)
+        assert report.snapshot == original.snapshot, "the very snapshot the rules saw"
+        assert report.state == original.state and report.controls == original.controls
         assert report.warnings == original.warnings
         assert [v.to_dict() for v in report.violations] == [
             v.to_dict() for v in original.violations
         ]
         assert report.messages == original.messages
-        assert report.controls.indicator == original.controls.indicator
     shown = [m for tick in received for m in tick_report(tick).messages]
     assert [m.text for m in shown] == ["Mirror, signal, manoeuvre"]
     assert feed.latest().t == recorder.ticks[-1].t
