@@ -17,7 +17,7 @@ ROOMS_BELOW = {
     "physics": {"cars", "units"},
     "ann": {"cars", "physics", "resources", "units"},
     "world": {"cars", "physics", "resources", "units"},
-    "rules": {"physics", "world", "files", "resources", "units"},
+    "rules": {"physics", "world", "files", "json_schema", "resources", "units"},
     "city": {"cars", "physics", "world", "resources", "units"},
 }
 """What each lower room may import from the rest of citydrive (besides itself)."""
