@@ -12,10 +12,15 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "citydrive"
+SPLIT_ROOMS = ("ann",)
+"""Rooms whose sub-packages are rooms of their own (`ann.nn`, `ann.paper`, `ann.surrogate`)."""
 ROOMS_BELOW = {
     "cars": {"files", "resources", "units"},
     "physics": {"cars", "units"},
-    "ann": {"cars", "physics", "resources", "units"},
+    "ann": {"ann.surrogate"},
+    "ann.nn": set(),
+    "ann.paper": {"ann.nn", "cars", "physics", "units"},
+    "ann.surrogate": {"ann.nn", "cars", "physics", "units"},
     "world": {"cars", "physics", "resources", "units"},
     "rules": {"physics", "world", "files", "resources", "units"},
     "city": {"cars", "physics", "world", "resources", "units"},
@@ -34,13 +39,21 @@ def _imports(path: Path) -> set[str]:
     return names
 
 
+def _room(dotted: str) -> str:
+    """The room of a module or package of citydrive, named below citydrive (`ann.nn.lm`)."""
+    parts = dotted.split(".")
+    if parts[0] in SPLIT_ROOMS and len(parts) > 1 and (PACKAGE / parts[0] / parts[1]).is_dir():
+        return f"{parts[0]}.{parts[1]}"
+    return parts[0]
+
+
 MODULES = sorted(PACKAGE.rglob("*.py"))
 
 
 @pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(PACKAGE)))
 def test_each_module_keeps_to_its_room(path):
     relative = path.relative_to(PACKAGE).as_posix()
-    room = relative.split("/")[0].removesuffix(".py")
+    room = _room(relative.removesuffix(".py").replace("/", "."))
     imported = _imports(path)
     tops = {name.split(".")[0] for name in imported}
     if "libsumo" in tops or "traci" in tops:
@@ -49,14 +62,20 @@ def test_each_module_keeps_to_its_room(path):
         assert relative.startswith(PYGAME_ALLOWED), f"{relative} imports pygame"
     if room in ROOMS_BELOW:
         reached = {
-            name.split(".")[1]
+            _room(name.removeprefix("citydrive."))
             for name in imported
-            if name.startswith("citydrive.") and name.split(".")[1] != room
-        }
+            if name.startswith("citydrive.")
+        } - {room}
         assert reached <= ROOMS_BELOW[room], f"{relative} reaches {reached - ROOMS_BELOW[room]}"
 
 
-PLAIN_ROOMS = ("citydrive.world", "citydrive.rules", "citydrive.report", "citydrive.physics")
+PLAIN_ROOMS = (
+    "citydrive.world",
+    "citydrive.rules",
+    "citydrive.report",
+    "citydrive.physics",
+    "citydrive.ann",
+)
 """Rooms that must load without SUMO (libsumo, traci, the SUMO wheel) or a screen."""
 
 
@@ -68,6 +87,8 @@ def test_the_plain_rooms_load_neither_sumo_nor_pygame():
         + "".join(f"import {room}\n" for room in PLAIN_ROOMS)
         + "import citydrive.world.route_path, citydrive.world.junction_events\n"
         + "import citydrive.report.build, citydrive.rules.book\n"
+        + "import citydrive.ann.paper.table, citydrive.ann.surrogate.train\n"
+        + "from citydrive.ann import AnnEngine\n"
         + "print(sorted(m for m in sys.modules if m.split('.')[0] in "
         + "('libsumo', 'traci', 'sumo', 'pygame')))"
     )
@@ -75,3 +96,20 @@ def test_the_plain_rooms_load_neither_sumo_nor_pygame():
         [sys.executable, "-c", code], capture_output=True, text=True, check=True
     ).stdout.strip()
     assert loaded == "[]", loaded
+
+
+def test_the_generic_network_loads_without_the_rest_of_citydrive():
+    """`citydrive.ann` imports its engine only when asked: the network and its trainers load
+    on their own."""
+    code = (
+        "import sys\n"
+        "import citydrive.ann.nn.lm, citydrive.ann.nn.scg\n"
+        "print(sorted(m for m in sys.modules if m.startswith('citydrive')))"
+    )
+    loaded = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    ).stdout.strip()
+    assert loaded == str(
+        ["citydrive", "citydrive.ann", "citydrive.ann.nn"]
+        + [f"citydrive.ann.nn.{name}" for name in ("lm", "network", "scg", "training")]
+    )

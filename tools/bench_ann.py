@@ -16,7 +16,7 @@ import time
 import numpy as np
 from bench_engines import DT, batch_run_us, cruise_controls, single_car_us
 
-from citydrive.ann.surrogate_engine import AnnEngine
+from citydrive.ann.surrogate.engine import AnnEngine
 from citydrive.cars import load_car, load_cars
 from citydrive.physics import Controls, PhysicsEngine
 from citydrive.physics.acceleration import acceleration_run
@@ -44,7 +44,7 @@ def acceleration_controls(engine) -> list[Controls]:
 
 def transient_share(engine: AnnEngine, controls: list[Controls]) -> float:
     """Share of the steps on which the network is evaluated [-]."""
-    from citydrive.ann.surrogate_features import step_start
+    from citydrive.ann.surrogate.features import step_start
     from citydrive.physics.mathops import ScalarMath
 
     state = engine.initial_state()
@@ -65,7 +65,7 @@ def batch_per_car_us(engine, size: int, steps: int, repeat: int) -> tuple[float,
     best, batch, controls = batch_run_us(engine, size, steps, repeat)
     share = float("nan")
     if isinstance(engine, AnnEngine):
-        from citydrive.ann.surrogate_features import step_start
+        from citydrive.ann.surrogate.features import step_start
 
         start = step_start(
             engine.params, batch, controls, controls.gear_request, engine.automatic, DT, ArrayMath

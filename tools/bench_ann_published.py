@@ -3,7 +3,7 @@
 The published net (Table 4, eq. 9, F_i = logsig) is evaluated on the chained PaperEngine rows
 below 150 km/h (the paper's v max is 149), with AR = c_a v^2 and RR = c_r v recomputed from each
 row's speed over a grid of (c_a, c_r). Eqs. 5-6 have c_a = 0.4257, c_r = 13; Table 5 implies
-c_a = 0.368, c_r = 11.04 (`citydrive.ann.table5`). The constants the net fits best are those
+c_a = 0.368, c_r = 11.04 (`citydrive.ann.paper.table5`). The constants the net fits best are those
 of the data it was trained on; against targets rounded to whole km/h it then scores about
 what the paper's Table 3 reports for LM7.
 
@@ -17,10 +17,10 @@ import json
 
 import numpy as np
 
-from citydrive.ann.metrics import prediction_stats
-from citydrive.ann.paper_dataset import acceleration_samples
-from citydrive.ann.published import published_speed_kmh
-from citydrive.ann.table5 import table5_evidence
+from citydrive.ann.paper.dataset import acceleration_samples
+from citydrive.ann.paper.metrics import prediction_stats
+from citydrive.ann.paper.published import published_speed_kmh
+from citydrive.ann.paper.table5 import table5_evidence
 from citydrive.cars import load_cars
 from citydrive.physics.paper import PAPER_ROLLING_COEFFICIENT, paper_air_resistance
 

@@ -21,14 +21,14 @@ from pathlib import Path
 
 import numpy as np
 
-from citydrive.ann.surrogate_check import (
+from citydrive.ann.surrogate.check import (
     compare_acceleration,
     compare_replay,
     controls_from_ticks,
     replay,
 )
-from citydrive.ann.surrogate_model import SHIPPED_WEIGHTS, load_model
-from citydrive.ann.surrogate_report import acceleration_table, replay_table
+from citydrive.ann.surrogate.model import SHIPPED_WEIGHTS, load_model
+from citydrive.ann.surrogate.report import acceleration_table, replay_table
 from citydrive.cars import load_car, load_cars
 from citydrive.lesson.catalogue import find_lesson
 from citydrive.lesson.log import read_log

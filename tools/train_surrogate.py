@@ -2,8 +2,8 @@
 
     python tools/train_surrogate.py [--seed 0] [--out FILE] [--epochs N] [--leave-out CAR]
 
-By default it overwrites the shipped citydrive/ann/weights/surrogate.npz; the same seed gives
-the same weights.
+By default it overwrites the shipped citydrive/ann/surrogate/weights/surrogate.npz; the same
+seed gives the same weights.
 """
 
 from __future__ import annotations

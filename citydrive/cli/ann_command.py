@@ -18,8 +18,8 @@ import sys
 
 import numpy as np
 
-from citydrive.ann.paper_dataset import RUN_STARTS, PaperSplit, paper_dataset
-from citydrive.ann.paper_table import (
+from citydrive.ann.paper.dataset import RUN_STARTS, PaperSplit, paper_dataset
+from citydrive.ann.paper.table import (
     PAPER_MODELS,
     STAT_NAMES,
     VALIDATION_FRACTION,
@@ -28,7 +28,7 @@ from citydrive.ann.paper_table import (
     PaperTable,
     paper_table,
 )
-from citydrive.ann.table5 import ROUNDING_RMS_KMH, table5_evidence
+from citydrive.ann.paper.table5 import ROUNDING_RMS_KMH, table5_evidence
 from citydrive.cars import load_cars
 from citydrive.cli import ann_engine_command
 from citydrive.cli.arguments import positive_int

@@ -23,8 +23,8 @@ from citydrive.cli.arguments import positive_int
 
 def register(actions) -> None:
     """Add `train` and `check` to the `ann` actions."""
-    from citydrive.ann.surrogate_model import SHIPPED_WEIGHTS
-    from citydrive.ann.surrogate_train import SurrogateSettings
+    from citydrive.ann.surrogate.model import SHIPPED_WEIGHTS
+    from citydrive.ann.surrogate.train import SurrogateSettings
 
     defaults = SurrogateSettings()
     train = actions.add_parser(
@@ -61,7 +61,7 @@ def register(actions) -> None:
 
 def run_train(args: argparse.Namespace) -> int:
     """Train the surrogate and write its weight file."""
-    from citydrive.ann.surrogate_train import SurrogateSettings, train_surrogate
+    from citydrive.ann.surrogate.train import SurrogateSettings, train_surrogate
 
     cars = [c for c in load_cars() if c.name not in set(args.leave_out)]
     settings = SurrogateSettings(
@@ -95,10 +95,10 @@ def run_train(args: argparse.Namespace) -> int:
 
 def run_check(args: argparse.Namespace) -> int:
     """Compare the ANN engine with the reference; exit 1 if a goal is missed."""
-    from citydrive.ann.surrogate_check import compare_acceleration, compare_replay
-    from citydrive.ann.surrogate_engine import car_range_problems
-    from citydrive.ann.surrogate_model import check_fingerprints, load_model
-    from citydrive.ann.surrogate_report import (
+    from citydrive.ann.surrogate.check import compare_acceleration, compare_replay
+    from citydrive.ann.surrogate.engine import car_range_problems
+    from citydrive.ann.surrogate.model import check_fingerprints, load_model
+    from citydrive.ann.surrogate.report import (
         ACCELERATION_GOAL,
         REPLAY_SPEED_GOAL,
         acceleration_json,

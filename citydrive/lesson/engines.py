@@ -3,7 +3,7 @@ paper's (`physics`) and the ANN engine (`ann`)."""
 
 from __future__ import annotations
 
-from citydrive.ann.surrogate_engine import AnnEngine
+from citydrive.ann import AnnEngine
 from citydrive.cars.spec import CarSpec
 from citydrive.physics.paper import PaperEngine
 from citydrive.physics.reference import Gearbox, PhysicsEngine

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from citydrive.ann.network import FeedForwardNetwork, nguyen_widrow
-from citydrive.ann.training import TrainingData
+from citydrive.ann.nn.network import FeedForwardNetwork, nguyen_widrow
+from citydrive.ann.nn.training import TrainingData
 
 
 def smooth_problem(samples: int = 60, seed: int = 3) -> TrainingData:

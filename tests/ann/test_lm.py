@@ -9,9 +9,9 @@ import pytest
 from conftest import initial_weights, smooth_problem, teacher_problem
 from scipy.optimize import least_squares
 
-from citydrive.ann.lm import LevenbergMarquardtSettings, train_levenberg_marquardt
-from citydrive.ann.network import FeedForwardNetwork
-from citydrive.ann.training import StopReason
+from citydrive.ann.nn.lm import LevenbergMarquardtSettings, train_levenberg_marquardt
+from citydrive.ann.nn.network import FeedForwardNetwork
+from citydrive.ann.nn.training import StopReason
 
 
 def _minpack(network, weights, data):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from citydrive.ann.network import FeedForwardNetwork, logsig, nguyen_widrow
+from citydrive.ann.nn.network import FeedForwardNetwork, logsig, nguyen_widrow
 
 SHAPES = [(1, 1, 1), (2, 3, 1), (4, 5, 2), (3, 4, 3, 1), (10, 7, 1)]
 

@@ -7,7 +7,7 @@ from collections import Counter
 import numpy as np
 import pytest
 
-from citydrive.ann.paper_dataset import (
+from citydrive.ann.paper.dataset import (
     TEST_SIZE,
     TRAIN_SIZE,
     acceleration_samples,
@@ -16,7 +16,7 @@ from citydrive.ann.paper_dataset import (
     split_samples,
     split_with_whole_kmh,
 )
-from citydrive.ann.scaling import PAPER_INPUT_NAMES
+from citydrive.ann.paper.scaling import PAPER_INPUT_NAMES
 from citydrive.physics.paper import PAPER_AIR_DENSITY, PAPER_FRONTAL_AREA
 
 

@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from citydrive.ann.paper_dataset import paper_dataset
-from citydrive.ann.published import (
+from citydrive.ann.paper.dataset import paper_dataset
+from citydrive.ann.paper.published import (
     ENGINE_RESISTANCES,
     EQ9_OUTPUT_BIAS,
     EQ9_OUTPUT_WEIGHTS,
@@ -19,8 +19,8 @@ from citydrive.ann.published import (
     published_speed_kmh,
     published_weights,
 )
-from citydrive.ann.scaling import PaperScaling
-from citydrive.ann.table5 import ROUNDING_RMS_KMH, table5_evidence
+from citydrive.ann.paper.scaling import PaperScaling
+from citydrive.ann.paper.table5 import ROUNDING_RMS_KMH, table5_evidence
 from citydrive.cars import load_cars
 
 

@@ -7,15 +7,15 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from citydrive.ann.metrics import (
+from citydrive.ann.paper.metrics import (
     mape,
     prediction_stats,
     r2_absolute_fraction,
     r2_determination,
     rms,
 )
-from citydrive.ann.scaling import PAPER_INPUT_NAMES, MinMaxScaler, PaperScaling, eq10_scale
-from citydrive.ann.table5 import TABLE5_RANGES
+from citydrive.ann.paper.scaling import PAPER_INPUT_NAMES, MinMaxScaler, PaperScaling, eq10_scale
+from citydrive.ann.paper.table5 import TABLE5_RANGES
 
 
 def test_table5_minima_and_maxima_go_to_0_1_and_0_9_and_r_w_c_d_pass_through():

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from conftest import initial_weights, smooth_problem, teacher_problem
 
-from citydrive.ann.network import FeedForwardNetwork
-from citydrive.ann.scg import ScaledConjugateGradientSettings, train_scaled_conjugate_gradient
-from citydrive.ann.training import StopReason, TrainingData
+from citydrive.ann.nn.network import FeedForwardNetwork
+from citydrive.ann.nn.scg import ScaledConjugateGradientSettings, train_scaled_conjugate_gradient
+from citydrive.ann.nn.training import StopReason, TrainingData
 
 
 @pytest.mark.parametrize("activation", ["logsig", "linear"])

@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from citydrive.ann.surrogate_check import compare_replay, controls_from_ticks
+from citydrive.ann.surrogate.check import compare_replay, controls_from_ticks
 from citydrive.cars import load_car
 from citydrive.physics import Controls, PhysicsEngine
 

@@ -7,7 +7,7 @@ import json
 
 import numpy as np
 
-from citydrive.ann.surrogate_model import load_model
+from citydrive.ann.surrogate.model import load_model
 from citydrive.cli import ann_command
 
 

@@ -11,8 +11,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from citydrive.ann.surrogate_check import compare_acceleration
-from citydrive.ann.surrogate_engine import AnnEngine
+from citydrive.ann.surrogate.check import compare_acceleration
+from citydrive.ann.surrogate.engine import AnnEngine
 from citydrive.cars import load_car, load_cars
 from citydrive.cli.main import main
 from citydrive.lesson.engines import make_engine

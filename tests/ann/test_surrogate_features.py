@@ -6,10 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from citydrive.ann.surrogate_data import balanced_sample, car_variant, drive_fleet, plausible
-from citydrive.ann.surrogate_driver import RandomDrivers
-from citydrive.ann.surrogate_features import FEATURE_NAMES, step_end, step_start, targets
-from citydrive.ann.surrogate_train import SurrogateSettings, train_surrogate
+from citydrive.ann.surrogate.data import balanced_sample, car_variant, drive_fleet, plausible
+from citydrive.ann.surrogate.driver import RandomDrivers
+from citydrive.ann.surrogate.features import FEATURE_NAMES, step_end, step_start, targets
+from citydrive.ann.surrogate.train import SurrogateSettings, train_surrogate
 from citydrive.cars import load_cars
 from citydrive.physics import PhysicsEngine, VehicleBatch
 from citydrive.physics.mathops import ArrayMath

@@ -9,8 +9,8 @@ import shutil
 import numpy as np
 import pytest
 
-from citydrive.ann.surrogate_engine import AnnEngine, car_range_problems
-from citydrive.ann.surrogate_model import (
+from citydrive.ann.surrogate.engine import AnnEngine, car_range_problems
+from citydrive.ann.surrogate.model import (
     SHIPPED_WEIGHTS,
     CarRangeWarning,
     SurrogateFileError,
@@ -121,7 +121,7 @@ def test_the_fingerprint_follows_behaviour_not_source_bytes(tmp_path, monkeypatc
     that steps differently changes them."""
     import dataclasses
 
-    from citydrive.ann import surrogate_model
+    from citydrive.ann.surrogate import model as surrogate_model
     from citydrive.cars.loader import cars_directory, load_car
     from citydrive.physics.reference import PhysicsEngine
 

@@ -1,6 +1,6 @@
 """`OneCar`: the ANN engine's step for one car in plain Python floats.
 
-The same model as `surrogate_features`, `surrogate_estimate` and `surrogate_kinematics`
+The same model as `features`, `estimate` and `kinematics`
 (written for floats and arrays alike), term by term in the same order, with the car's
 constants looked up once per gear instead of dispatched through `mathops` on every call:
 about three times faster for one car. The gear rules are the shared ones of
@@ -12,13 +12,13 @@ from __future__ import annotations
 
 import math
 
-from citydrive.ann.surrogate_estimate import SUBSTEP_LAG
-from citydrive.ann.surrogate_features import (
+from citydrive.ann.surrogate.estimate import SUBSTEP_LAG
+from citydrive.ann.surrogate.features import (
     FIRST_SUBSTEP_SHARE,
     SLIP_SHARE_STEADY,
     STANDSTILL_SPEED,
 )
-from citydrive.ann.surrogate_kinematics import (
+from citydrive.ann.surrogate.kinematics import (
     FORCE_SHARE_LIMIT,
     POSITION_SPEED_WEIGHT,
     SATURATION_STEPS,
@@ -161,7 +161,7 @@ class OneCar:
         efficiency = p.driveline_efficiency
         quantities = (speed, slip, rho, efficiency, fraction, gain, coupling, drag, held)
 
-        # the refined estimate (surrogate_estimate.refined_estimate)
+        # the refined estimate (estimate.refined_estimate)
         share, drive_dv, _, _ = self._estimate(quantities, capacity, torque, torque, torque, drag)
         engine_speed = slip + speed * rho
         direction = 1.0 if slip >= 0.0 else -1.0
@@ -216,7 +216,7 @@ class OneCar:
         new_engine_speed = max(along * rho + end_slip, 0.0)
         running = running and new_engine_speed >= STALL_FRACTION * p.idle_speed
 
-        # the turn and the move (surrogate_kinematics)
+        # the turn and the move (kinematics)
         steer_angle = u.steer * p.max_steer_angle
         yaw_rate, lateral_speed, turned = self._turn(new_speed, steer_angle)
         if end_slip == 0.0 and new_engine_speed > 0.0:
@@ -253,7 +253,7 @@ class OneCar:
         return limit if fraction > 0.0 else 0.0
 
     def _estimate(self, q, capacity, free_torque, slip_torque, locked_torque, drag_l):
-        """`surrogate_estimate.estimate` in floats."""
+        """`estimate.estimate` in floats."""
         _, slip0, rho, efficiency, fraction, gain, coupling, drag0, held0 = q
         per_inertia = self.per_inertia
         free = 1.0 - fraction
@@ -307,7 +307,7 @@ class OneCar:
         return drive_dv, slip_change
 
     def _turn(self, speed: float, steer_angle: float) -> tuple[float, float, float]:
-        """`surrogate_kinematics.turn` in floats."""
+        """`kinematics.turn` in floats."""
         p, dt = self.p, self.dt
         blend = _clip((speed - KINEMATIC_BELOW) / (DYNAMIC_ABOVE - KINEMATIC_BELOW), 0.0, 1.0)
         tan_delta = math.tan(steer_angle)

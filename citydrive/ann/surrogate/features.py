@@ -6,7 +6,7 @@ gear request (`manual_gear_change` / `automatic_gear_change`), the restart rule,
 timer's countdown over the reference's substeps; then physically derived features: engine
 torque at the engine's speed and at the driveline's, clutch capacity (with the driven tyres'
 grip), drag, rolling and brake friction, the engine's inertia reflected to the wheels, and
-the closed-form estimate of the step (`surrogate_estimate`).
+the closed-form estimate of the step (`estimate`).
 
 Everything is seen along the drive direction `sign` (+1 forward gears, -1 reverse; in neutral
 the sign of the speed), so one network serves forwards and backwards.
@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from citydrive.ann.surrogate_estimate import Drive, refined_estimate
+from citydrive.ann.surrogate.estimate import Drive, refined_estimate
 from citydrive.physics.gearbox import automatic_gear_change, manual_gear_change
 from citydrive.physics.longitudinal import driven_axle_load
 from citydrive.physics.params import (

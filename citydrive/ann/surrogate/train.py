@@ -14,18 +14,18 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from citydrive.ann.lm import LevenbergMarquardtSettings, train_levenberg_marquardt
-from citydrive.ann.network import FeedForwardNetwork, nguyen_widrow
-from citydrive.ann.surrogate_data import (
+from citydrive.ann.nn.lm import LevenbergMarquardtSettings, train_levenberg_marquardt
+from citydrive.ann.nn.network import FeedForwardNetwork, nguyen_widrow
+from citydrive.ann.nn.training import ProgressCallback, StopReason, TrainingData
+from citydrive.ann.surrogate.data import (
     STEP,
     Transitions,
     balanced_sample,
     drive_fleet,
     fleet,
 )
-from citydrive.ann.surrogate_features import DESCRIPTOR_NAMES, FEATURE_NAMES, car_descriptors
-from citydrive.ann.surrogate_model import SurrogateModel, cars_fingerprint, physics_fingerprint
-from citydrive.ann.training import ProgressCallback, StopReason, TrainingData
+from citydrive.ann.surrogate.features import DESCRIPTOR_NAMES, FEATURE_NAMES, car_descriptors
+from citydrive.ann.surrogate.model import SurrogateModel, cars_fingerprint, physics_fingerprint
 from citydrive.cars.spec import CarSpec
 from citydrive.physics.params import CarParams
 

@@ -14,14 +14,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from citydrive.ann.lm import LevenbergMarquardtSettings, train_levenberg_marquardt
-from citydrive.ann.metrics import PredictionStats, prediction_stats
-from citydrive.ann.network import FeedForwardNetwork, nguyen_widrow
-from citydrive.ann.paper_dataset import PaperSplit, SpeedSamples, split_with_whole_kmh
-from citydrive.ann.published import PublishedEvaluation, evaluate_published_variants
-from citydrive.ann.scaling import PaperScaling, column_ranges
-from citydrive.ann.scg import ScaledConjugateGradientSettings, train_scaled_conjugate_gradient
-from citydrive.ann.training import ProgressCallback, StopReason, TrainingData, TrainingResult
+from citydrive.ann.nn.lm import LevenbergMarquardtSettings, train_levenberg_marquardt
+from citydrive.ann.nn.network import FeedForwardNetwork, nguyen_widrow
+from citydrive.ann.nn.scg import ScaledConjugateGradientSettings, train_scaled_conjugate_gradient
+from citydrive.ann.nn.training import ProgressCallback, StopReason, TrainingData, TrainingResult
+from citydrive.ann.paper.dataset import PaperSplit, SpeedSamples, split_with_whole_kmh
+from citydrive.ann.paper.metrics import PredictionStats, prediction_stats
+from citydrive.ann.paper.published import PublishedEvaluation, evaluate_published_variants
+from citydrive.ann.paper.scaling import PaperScaling, column_ranges
 from citydrive.cars import CarSpec, load_cars
 
 VALIDATION_FRACTION = 0.15

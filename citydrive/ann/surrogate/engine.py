@@ -2,7 +2,7 @@
 one-substep estimate of the driveline and, on transient steps (clutch slipping, a gear
 change ending, an automatic's clutch closing), one network evaluation correcting it replace
 the reference's longitudinal substeps; gears, restarts, stalls, brakes and the planar motion
-stay closed-form (see `surrogate_features`, `surrogate_estimate`, `surrogate_kinematics`).
+stay closed-form (see `features`, `estimate`, `kinematics`).
 """
 
 from __future__ import annotations
@@ -13,16 +13,16 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from citydrive.ann.surrogate_features import (
+from citydrive.ann.surrogate.features import (
     DESCRIPTOR_NAMES,
     FEATURE_NAMES,
     car_descriptors,
     step_end,
     step_start,
 )
-from citydrive.ann.surrogate_kinematics import move, turn, understeer_gradient
-from citydrive.ann.surrogate_model import CarRangeWarning, SurrogateModel, shipped_model
-from citydrive.ann.surrogate_onecar import OneCar
+from citydrive.ann.surrogate.kinematics import move, turn, understeer_gradient
+from citydrive.ann.surrogate.model import CarRangeWarning, SurrogateModel, shipped_model
+from citydrive.ann.surrogate.onecar import OneCar
 from citydrive.cars.spec import CarSpec
 from citydrive.physics.mathops import ArrayMath
 from citydrive.physics.params import CarParams

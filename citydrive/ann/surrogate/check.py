@@ -12,8 +12,8 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-from citydrive.ann.surrogate_engine import AnnEngine
-from citydrive.ann.surrogate_model import SurrogateModel
+from citydrive.ann.surrogate.engine import AnnEngine
+from citydrive.ann.surrogate.model import SurrogateModel
 from citydrive.cars.spec import CarSpec
 from citydrive.physics.acceleration import TARGET_SPEEDS_KMH, acceleration_run
 from citydrive.physics.reference import Gearbox, PhysicsEngine

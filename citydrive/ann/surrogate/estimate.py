@@ -5,7 +5,7 @@ driveline meet (at a time found in closed form), then engine and car turn as one
 the clutch can hold them; torques and drag are taken where the reference's substeps take
 them on average. The
 surrogate's network corrects this estimate where it is known to be rough (see
-`surrogate_features.is_transient`). Works on floats or arrays (see
+`features.is_transient`). Works on floats or arrays (see
 `citydrive.physics.mathops`); all speeds are along the drive direction.
 """
 

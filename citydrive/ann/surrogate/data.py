@@ -14,8 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from citydrive.ann.surrogate_driver import RandomDrivers
-from citydrive.ann.surrogate_features import FEATURE_NAMES, step_start, targets
+from citydrive.ann.surrogate.driver import RandomDrivers
+from citydrive.ann.surrogate.features import FEATURE_NAMES, step_start, targets
 from citydrive.cars.spec import CarSpec
 from citydrive.physics.mathops import ArrayMath, ScalarMath
 from citydrive.physics.params import CarParams
@@ -170,7 +170,7 @@ def drive_fleet(
     progress: DataProgress | None = None,
 ) -> Transitions:
     """Drive `cars` (one per batch entry) `steps` steps with random drivers and record the
-    transient steps (see `surrogate_features.is_transient`)."""
+    transient steps (see `features.is_transient`)."""
     engine = PhysicsEngine(list(cars), gearbox="automatic" if automatic else "manual")
     p = engine.params
     drivers = RandomDrivers(p, automatic, rng)

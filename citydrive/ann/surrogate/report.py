@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import asdict
 
-from citydrive.ann.surrogate_check import AccelerationComparison, ReplayComparison
+from citydrive.ann.surrogate.check import AccelerationComparison, ReplayComparison
 from citydrive.physics.acceleration import TARGET_SPEEDS_KMH
 
 ACCELERATION_GOAL = 1.0

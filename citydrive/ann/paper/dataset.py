@@ -1,7 +1,7 @@
 """The paper's data set from `PaperEngine`: full-throttle runs of the six cars in gears 1-4.
 
 How the runs are made (Table 5 shows the paper's higher gears did not start from rest, see
-`citydrive.ann.table5`):
+`table5`):
   * "chained" (default): one full-throttle run per car from rest; each gear runs until the
     engine would reach the acceleration test's upshift speed (6250 rpm, or 2 % under the
     redline where that is lower), then the next gear takes over at that speed. T is the time
@@ -13,8 +13,8 @@ run ends at the time cap T = 40.9 s (Table 5's T max). Steps are dt = 0.1 s. AR 
 those of the speed reached at the end of the step (the row's v), as Table 5's minima show the
 paper recorded them (nonzero at T = 0.1 s). With the six shipped cars, chained runs all reach
 the cap: 6 x 409 = 2454 rows, within Table 5's ranges except AR, RR and v (eqs. 5-6 are not
-the paper program's constants; see `citydrive.ann.table5`). Runs from rest give 5852 rows
-and also leave Table 5 in x_g, TF and v (below 1 km/h in the first steps of gears 2-4).
+the paper program's constants; see `table5`). Runs from rest give 5852 rows and also leave
+Table 5 in x_g, TF and v (below 1 km/h in the first steps of gears 2-4).
 
 Test points: 40, spread equally over the (car, gear) groups that have rows, at random times.
 With n groups each gets 40 // n; the 40 % n left over go one each to groups chosen so that
@@ -32,8 +32,8 @@ from typing import Literal
 
 import numpy as np
 
-from citydrive.ann.scaling import PAPER_INPUT_NAMES
-from citydrive.ann.table5 import RangeRow, compare_ranges
+from citydrive.ann.paper.scaling import PAPER_INPUT_NAMES
+from citydrive.ann.paper.table5 import RangeRow, compare_ranges
 from citydrive.cars import CarSpec, load_cars
 from citydrive.physics.acceleration import upshift_engine_speeds
 from citydrive.physics.paper import (

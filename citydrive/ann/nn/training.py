@@ -13,7 +13,7 @@ from enum import StrEnum
 
 import numpy as np
 
-from citydrive.ann.network import FeedForwardNetwork
+from citydrive.ann.nn.network import FeedForwardNetwork
 
 ProgressCallback = Callable[[int, float, float | None, float], None]
 """Called once per epoch with (epoch, training MSE, validation MSE or None, mu or lambda).

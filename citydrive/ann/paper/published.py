@@ -6,7 +6,7 @@ in scaled units, unscaled with Table 5's v range to km/h. Two readings of F_i:
   * "linear": F_i is Table 4's sum as printed and goes into eq. 9 unsquashed;
   * "logsig": F_i = logsig(sum), the hidden neurons being logsig as the paper states.
 Evaluated on the data set as built (AR, RR by eqs. 5-6) and on the same rows with AR and RR
-from the constants Table 5 implies (`citydrive.ann.table5`), which the paper's program used.
+from the constants Table 5 implies (`table5`), which the paper's program used.
 """
 
 from __future__ import annotations
@@ -17,11 +17,11 @@ from typing import Literal
 
 import numpy as np
 
-from citydrive.ann.metrics import PredictionStats, prediction_stats
-from citydrive.ann.network import FeedForwardNetwork, logsig
-from citydrive.ann.paper_dataset import PaperSplit, SpeedSamples
-from citydrive.ann.scaling import PaperScaling
-from citydrive.ann.table5 import table5_evidence
+from citydrive.ann.nn.network import FeedForwardNetwork, logsig
+from citydrive.ann.paper.dataset import PaperSplit, SpeedSamples
+from citydrive.ann.paper.metrics import PredictionStats, prediction_stats
+from citydrive.ann.paper.scaling import PaperScaling
+from citydrive.ann.paper.table5 import table5_evidence
 from citydrive.cars import CarSpec
 
 HiddenReading = Literal["linear", "logsig"]

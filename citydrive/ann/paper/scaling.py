@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from citydrive.ann.table5 import TABLE5_RANGES
+from citydrive.ann.paper.table5 import TABLE5_RANGES
 
 PAPER_INPUT_NAMES: tuple[str, ...] = ("T", "M", "R_w", "C_d", "G", "x_g", "x_d", "AR", "RR", "TF")
 """The paper's ten inputs in Table 4's order (C1..C10): T [s], M [kg], R_w [m], C_d [-], G,

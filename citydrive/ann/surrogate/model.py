@@ -24,8 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
-from citydrive.ann.network import FeedForwardNetwork
-from citydrive.ann.surrogate_features import FEATURE_NAMES, OUTPUT_NAMES
+from citydrive.ann.nn.network import FeedForwardNetwork
+from citydrive.ann.surrogate.features import FEATURE_NAMES, OUTPUT_NAMES
 from citydrive.cars.loader import car_names as car_list
 from citydrive.cars.loader import load_car
 from citydrive.cars.spec import CarSpec

@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from citydrive.ann.network import FeedForwardNetwork
-from citydrive.ann.training import (
+from citydrive.ann.nn.network import FeedForwardNetwork
+from citydrive.ann.nn.training import (
     BestWeights,
     EpochRecord,
     ProgressCallback,
