@@ -6,6 +6,7 @@ from collections.abc import Sequence
 from typing import Literal
 
 from citydrive.cars.spec import CarSpec
+from citydrive.physics.automatic_clutch import automatic_engagement
 from citydrive.physics.gearbox import automatic_gear_change, manual_gear_change
 from citydrive.physics.lateral import Planar, lateral_substep
 from citydrive.physics.longitudinal import Longitudinal, longitudinal_substep
@@ -24,8 +25,6 @@ Gearbox = Literal["manual", "automatic"]
 
 RESTART_CLUTCH = 0.9
 """A stalled engine restarts once the clutch is pressed at least this far (or in neutral)."""
-AUTOMATIC_CLUTCH_BAND = 60.0
-"""An automatic's clutch closes over this much engine speed above 1.1 x idle [rad/s]."""
 
 
 class PhysicsEngine:
@@ -106,10 +105,8 @@ def _advance(engine: PhysicsEngine, s, u, request, dt: float, xp) -> dict:
     for _ in range(engine.substeps):
         drive_possible = (gear != NEUTRAL) & (shift_remaining <= 0.0)
         if automatic:
-            driveline = xp.absolute(long.speed * ratio / p.wheel_radius)
-            from_engine = (long.engine_speed - 1.1 * p.idle_speed) / AUTOMATIC_CLUTCH_BAND
-            from_wheels = (driveline - 1.2 * p.idle_speed) / AUTOMATIC_CLUTCH_BAND
-            engagement = xp.clip(xp.maximum(from_engine, from_wheels), 0.0, 1.0)
+            driveline = long.speed * ratio / p.wheel_radius
+            engagement = automatic_engagement(p, long.engine_speed, driveline, xp)
         else:
             engagement = 1.0 - u.clutch
         engagement = xp.where(drive_possible, engagement, 0.0)

@@ -25,6 +25,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from citydrive.ann.surrogate.estimate import Drive, refined_estimate
+from citydrive.physics.automatic_clutch import automatic_engagement
 from citydrive.physics.gearbox import automatic_gear_change, manual_gear_change
 from citydrive.physics.longitudinal import driven_axle_load
 from citydrive.physics.params import (
@@ -37,7 +38,7 @@ from citydrive.physics.params import (
     CarParams,
 )
 from citydrive.physics.powertrain import engine_torque
-from citydrive.physics.reference import AUTOMATIC_CLUTCH_BAND, RESTART_CLUTCH
+from citydrive.physics.reference import RESTART_CLUTCH
 from citydrive.physics.types import NEUTRAL
 
 FEATURE_NAMES: tuple[str, ...] = (
@@ -182,21 +183,18 @@ def step_start(p: CarParams, s, u, request, automatic: bool, dt: float, xp) -> S
         limit = xp.minimum(engagement * CLUTCH_CAPACITY * p.peak_torque, grip_torque)
         return xp.where(fraction > 0.0, limit, 0.0)
 
-    def automatic_engagement(engine_speed, driveline_speed):
-        from_engine = (engine_speed - 1.1 * p.idle_speed) / AUTOMATIC_CLUTCH_BAND
-        from_wheels = (xp.absolute(driveline_speed) - 1.2 * p.idle_speed) / AUTOMATIC_CLUTCH_BAND
-        return xp.clip(xp.maximum(from_engine, from_wheels), 0.0, 1.0)
-
     def capacity_during(engine_speed, driveline_speed, drive_dv):
         # the reference's first substep sees the last step's acceleration, the others this one's
         acceleration = (
             FIRST_SUBSTEP_SHARE * s.acceleration
             + (1.0 - FIRST_SUBSTEP_SHARE) * sign * drive_dv / dt
         )
-        during = automatic_engagement(engine_speed, driveline_speed) if automatic else engagement
+        during = (
+            automatic_engagement(p, engine_speed, driveline_speed, xp) if automatic else engagement
+        )
         return capacity_at(during, acceleration)
 
-    engagement = automatic_engagement(w, driveline) if automatic else 1.0 - u.clutch
+    engagement = automatic_engagement(p, w, driveline, xp) if automatic else 1.0 - u.clutch
     capacity = capacity_at(engagement, s.acceleration)
     drag_per_speed2 = p.drag_factor * per_mass
     brake_force = xp.minimum(u.brake * p.max_brake_force, p.grip * p.mass * GRAVITY)

@@ -23,6 +23,7 @@ from citydrive.ann.surrogate.kinematics import (
     POSITION_SPEED_WEIGHT,
     SATURATION_STEPS,
 )
+from citydrive.physics.automatic_clutch import automatic_engagement
 from citydrive.physics.gearbox import automatic_gear_change, manual_gear_change
 from citydrive.physics.lateral import MIN_DYNAMIC_SPEED
 from citydrive.physics.mathops import ScalarMath
@@ -41,7 +42,7 @@ from citydrive.physics.params import (
     SUBSTEPS_PER_STEP,
     CarParams,
 )
-from citydrive.physics.reference import AUTOMATIC_CLUTCH_BAND, RESTART_CLUTCH
+from citydrive.physics.reference import RESTART_CLUTCH
 from citydrive.physics.types import KEEP_GEAR, NEUTRAL
 
 
@@ -149,7 +150,9 @@ class OneCar:
         driveline = speed * rho
         throttle = u.throttle
         automatic = self.automatic
-        engagement = self._automatic_engagement(w, driveline) if automatic else 1.0 - u.clutch
+        engagement = (
+            automatic_engagement(p, w, driveline, ScalarMath) if automatic else 1.0 - u.clutch
+        )
         capacity = self._capacity(engagement, s.acceleration, grip_factor, fraction)
         brake_force = min(u.brake * p.max_brake_force, self.max_brake)
         rolling = p.rolling_force * (1.0 + ROLLING_RESISTANCE_SPEED_SQUARED * speed * speed)
@@ -177,7 +180,8 @@ class OneCar:
             + (1.0 - FIRST_SUBSTEP_SHARE) * sign * drive_dv / dt
         )
         if self.automatic:
-            during = self._automatic_engagement(after_free + SUBSTEP_LAG * slipping, middle * rho)
+            engine_speed_during = after_free + SUBSTEP_LAG * slipping
+            during = automatic_engagement(p, engine_speed_during, middle * rho, ScalarMath)
         else:
             during = engagement
         during_capacity = self._capacity(during, acceleration, grip_factor, fraction)
@@ -240,12 +244,6 @@ class OneCar:
             "road_wheel_angle": steer_angle,
             "odometer": s.odometer + dt * abs(forward),
         }
-
-    def _automatic_engagement(self, engine_speed: float, driveline_speed: float) -> float:
-        p = self.p
-        from_engine = (engine_speed - 1.1 * p.idle_speed) / AUTOMATIC_CLUTCH_BAND
-        from_wheels = (abs(driveline_speed) - 1.2 * p.idle_speed) / AUTOMATIC_CLUTCH_BAND
-        return _clip(max(from_engine, from_wheels), 0.0, 1.0)
 
     def _capacity(self, engagement, acceleration, grip_factor, fraction) -> float:
         grip_torque = grip_factor * self.axle_load(acceleration)
