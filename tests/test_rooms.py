@@ -113,3 +113,33 @@ def test_the_generic_network_loads_without_the_rest_of_citydrive():
         ["citydrive", "citydrive.ann", "citydrive.ann.nn"]
         + [f"citydrive.ann.nn.{name}" for name in ("lm", "network", "scg", "training")]
     )
+
+
+ACYCLIC_ROOMS = ("physics", "ann")
+"""Rooms whose modules import each other without a cycle, counting imports inside functions."""
+
+
+def _module_name(path: Path) -> str:
+    parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+@pytest.mark.parametrize("room", ACYCLIC_ROOMS)
+def test_the_room_imports_without_cycles(room):
+    modules = {_module_name(path): path for path in (PACKAGE / room).rglob("*.py")}
+    graph = {
+        name: {imported for imported in _imports(path) if imported in modules} - {name}
+        for name, path in modules.items()
+    }
+    finished: set[str] = set()
+
+    def walk(name: str, trail: list[str]) -> None:
+        if name in trail:
+            raise AssertionError(" -> ".join([*trail[trail.index(name) :], name]))
+        if name not in finished:
+            for target in sorted(graph[name]):
+                walk(target, [*trail, name])
+            finished.add(name)
+
+    for name in sorted(graph):
+        walk(name, [])

@@ -107,14 +107,14 @@ def run_check(args: argparse.Namespace) -> int:
         replay_table,
     )
     from citydrive.lesson.log import read_log
-    from citydrive.physics.params import CarParams
+    from citydrive.physics.derive import car_params
 
     model = load_model(args.weights, check_fingerprint=False)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         fingerprints = check_fingerprints(model, args.weights)
         cars = [load_car(name) for name in args.car] if args.car else load_cars()
-        ranges = {c.name: car_range_problems(model, CarParams.from_car(c)) for c in cars}
+        ranges = {c.name: car_range_problems(model, car_params(c)) for c in cars}
         boxes = ("manual", "automatic") if args.gearbox == "both" else (args.gearbox,)
         accel = [(box, compare_acceleration(c, model, box)) for box in boxes for c in cars]
         replays = []

@@ -1,17 +1,14 @@
-"""Model constants shared by all cars, and each car's derived parameters.
+"""Model constants shared by all cars, and `CarParams`, the per-car values the model uses.
 
 The shared constants were calibrated once, for all cars together, against the Civic's
-magazine times (BENCHMARKS.md); no car is tuned to its own target.
+magazine times (BENCHMARKS.md); no car is tuned to its own target. This module imports
+nothing of the physics package, so every model module can; `derive` makes a car's
+`CarParams` from its `CarSpec`.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass, fields
-
-import numpy as np
-
-from citydrive.cars.spec import CarSpec
+from dataclasses import dataclass
 
 GRAVITY = 9.81
 """Gravitational acceleration [m/s^2]."""
@@ -57,8 +54,8 @@ SUBSTEPS_PER_STEP = 4
 
 @dataclass(frozen=True)
 class CarParams:
-    """Per-car constants the model uses, derived from `CarSpec`: floats for one car, or
-    arrays (one entry per car) for a mixed batch."""
+    """Per-car constants the model uses, derived from `CarSpec` (see `derive`): floats for
+    one car, or arrays (one entry per car) for a mixed batch."""
 
     mass: object
     """[kg]"""
@@ -110,60 +107,3 @@ class CarParams:
     """[rad]"""
     upshift_speeds: object
     """Engine speed for a full-throttle upshift by gear index (as overall_ratios) [rad/s]."""
-
-    @classmethod
-    def from_car(cls, car: CarSpec) -> CarParams:
-        """Parameters for one car (floats)."""
-        from citydrive.physics.shifting import optimal_upshift_speeds
-
-        radius = car.tyre_radius_unloaded * ROLLING_RADIUS_UNDER_LOAD
-        ratios = [-car.reverse_ratio * car.differential_ratio, 0.0]
-        ratios += [g * car.differential_ratio for g in car.gear_ratios]
-        peak_power_torque = car.peak_power / car.peak_power_speed
-        curvature = (car.peak_torque - peak_power_torque) / (
-            car.peak_power_speed - car.peak_torque_speed
-        ) ** 2
-        l_f, l_r = car.cg_to_front_axle, car.cg_to_rear_axle
-        params = cls(
-            mass=car.mass,
-            effective_mass=car.mass + WHEEL_INERTIA / radius**2,
-            wheel_radius=radius,
-            driveline_efficiency=car.transmission_efficiency,
-            overall_ratios=tuple(ratios),
-            gear_count=car.gear_count,
-            peak_torque=car.peak_torque,
-            peak_torque_speed=car.peak_torque_speed,
-            torque_curvature=curvature,
-            idle_speed=car.idle_speed,
-            redline_speed=car.redline_speed,
-            drag_factor=0.5 * AIR_DENSITY * car.drag_coefficient * car.frontal_area,
-            rolling_force=ROLLING_RESISTANCE_COEFFICIENT * car.mass * GRAVITY,
-            max_brake_force=car.max_brake_force,
-            grip=car.tyre_grip,
-            front_drive=car.drive_axle == "front",
-            front_load_fraction=car.front_axle_load_fraction,
-            cg_height=car.cg_height,
-            wheelbase=car.wheelbase,
-            cg_to_front=l_f,
-            cg_to_rear=l_r,
-            yaw_inertia=YAW_INERTIA_FACTOR * car.mass * l_f * l_r,
-            cornering_stiffness_front=car.cornering_stiffness_front,
-            cornering_stiffness_rear=car.cornering_stiffness_rear,
-            max_steer_angle=car.max_road_wheel_angle,
-            upshift_speeds=(),
-        )
-        shifts = optimal_upshift_speeds(params)
-        return cls(**{**params.__dict__, "upshift_speeds": tuple(shifts)})
-
-    @classmethod
-    def stack(cls, cars: Sequence[CarSpec]) -> CarParams:
-        """Parameters for a batch of (possibly different) cars, one array entry per car."""
-        singles = [cls.from_car(car) for car in cars]
-        width = max(len(p.overall_ratios) for p in singles)
-        columns = {}
-        for f in fields(cls):
-            values = [getattr(p, f.name) for p in singles]
-            if f.name in ("overall_ratios", "upshift_speeds"):
-                values = [tuple(v) + (v[-1],) * (width - len(v)) for v in values]
-            columns[f.name] = np.array(values)
-        return cls(**columns)

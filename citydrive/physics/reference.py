@@ -7,11 +7,12 @@ from typing import Literal
 
 from citydrive.cars.spec import CarSpec
 from citydrive.physics.automatic_clutch import automatic_engagement
+from citydrive.physics.derive import car_params, stacked_params
 from citydrive.physics.gearbox import automatic_gear_change, manual_gear_change
 from citydrive.physics.lateral import Planar, lateral_substep
 from citydrive.physics.longitudinal import Longitudinal, longitudinal_substep
 from citydrive.physics.mathops import ArrayMath, ScalarMath
-from citydrive.physics.params import SUBSTEPS_PER_STEP, CarParams
+from citydrive.physics.params import SUBSTEPS_PER_STEP
 from citydrive.physics.types import (
     KEEP_GEAR,
     NEUTRAL,
@@ -49,10 +50,10 @@ class PhysicsEngine:
             raise ValueError(f"gearbox: expected 'manual' or 'automatic', got {gearbox!r}")
         if isinstance(car, CarSpec):
             self.cars: tuple[CarSpec, ...] = (car,)
-            self.params = CarParams.from_car(car)
+            self.params = car_params(car)
         else:
             self.cars = tuple(car)
-            self.params = CarParams.stack(self.cars)
+            self.params = stacked_params(self.cars)
         self.car = self.cars[0]
         self.gearbox = gearbox
         self.substeps = substeps

@@ -21,7 +21,7 @@ from citydrive.ann.surrogate.model import (
     shipped_model,
 )
 from citydrive.cars import load_car, load_cars
-from citydrive.physics.params import CarParams
+from citydrive.physics.derive import car_params
 
 MAX_WEIGHT_FILE_BYTES = 1_000_000
 
@@ -39,7 +39,7 @@ def test_the_shipped_weights_are_small_and_match_the_physics_and_cars():
 def test_every_shipped_car_lies_inside_the_training_range():
     model = shipped_model()
     for car in load_cars():
-        assert car_range_problems(model, CarParams.from_car(car)) == [], car.name
+        assert car_range_problems(model, car_params(car)) == [], car.name
 
 
 def test_save_and_load_give_the_same_model(tmp_path):

@@ -13,13 +13,13 @@ from citydrive.physics.automatic_clutch import (
     ENGINE_CLOSING_START,
     automatic_engagement,
 )
+from citydrive.physics.derive import car_params
 from citydrive.physics.mathops import ArrayMath, ScalarMath
-from citydrive.physics.params import CarParams
 
 
 @pytest.fixture(scope="module")
 def p():
-    return CarParams.from_car(load_car("civic"))
+    return car_params(load_car("civic"))
 
 
 def test_the_clutch_closes_over_its_band_above_the_engine_start(p):

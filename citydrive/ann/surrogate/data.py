@@ -17,8 +17,8 @@ import numpy as np
 from citydrive.ann.surrogate.driver import RandomDrivers
 from citydrive.ann.surrogate.features import FEATURE_NAMES, step_start, targets
 from citydrive.cars.spec import CarSpec
+from citydrive.physics.derive import car_params
 from citydrive.physics.mathops import ArrayMath, ScalarMath
-from citydrive.physics.params import CarParams
 from citydrive.physics.powertrain import full_load_torque
 from citydrive.physics.reference import PhysicsEngine
 from citydrive.physics.types import VehicleBatch
@@ -78,7 +78,7 @@ VARIANT_TRIES = 50
 
 def plausible(car: CarSpec) -> bool:
     """True if `car`'s torque curve can idle and pull to the redline."""
-    p = CarParams.from_car(car)
+    p = car_params(car)
     idle = full_load_torque(p, p.idle_speed, ScalarMath) / p.peak_torque
     redline = full_load_torque(p, p.redline_speed, ScalarMath) / p.peak_torque
     return (

@@ -24,6 +24,7 @@ from citydrive.ann.surrogate.kinematics import move, turn, understeer_gradient
 from citydrive.ann.surrogate.model import CarRangeWarning, SurrogateModel, shipped_model
 from citydrive.ann.surrogate.onecar import OneCar
 from citydrive.cars.spec import CarSpec
+from citydrive.physics.derive import car_params, stacked_params
 from citydrive.physics.mathops import ArrayMath
 from citydrive.physics.params import CarParams
 from citydrive.physics.reference import Gearbox
@@ -126,8 +127,8 @@ class AnnEngine:
         self.gearbox = gearbox
         self.automatic = gearbox == "automatic"
         self.model = model if model is not None else shipped_model()
-        single = [CarParams.from_car(c) for c in self.cars]
-        self.params = single[0] if len(single) == 1 else CarParams.stack(self.cars)
+        single = [car_params(c) for c in self.cars]
+        self.params = single[0] if len(single) == 1 else stacked_params(self.cars)
         self.range_problems = {
             c.name: car_range_problems(self.model, p)
             for c, p in zip(self.cars, single, strict=True)

@@ -27,7 +27,7 @@ from citydrive.ann.surrogate.data import (
 from citydrive.ann.surrogate.features import DESCRIPTOR_NAMES, FEATURE_NAMES, car_descriptors
 from citydrive.ann.surrogate.model import SurrogateModel, cars_fingerprint, physics_fingerprint
 from citydrive.cars.spec import CarSpec
-from citydrive.physics.params import CarParams
+from citydrive.physics.derive import car_params
 
 Progress = Callable[[str], None]
 
@@ -100,7 +100,7 @@ def training_targets(data: Transitions, compression: np.ndarray) -> np.ndarray:
 
 def descriptor_ranges(cars: Sequence[CarSpec]) -> tuple[np.ndarray, np.ndarray]:
     """Minimum and maximum of each car descriptor over `cars`."""
-    values = np.array([car_descriptors(CarParams.from_car(c), STEP) for c in cars])
+    values = np.array([car_descriptors(car_params(c), STEP) for c in cars])
     return values.min(axis=0), values.max(axis=0)
 
 
