@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import operator
 import types
 import typing
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import Any
 
 from citydrive.physics.types import Controls
@@ -30,15 +31,48 @@ def to_record(value: Any) -> Any:
     if isinstance(value, str | int | float | bool) or value is None:
         return value
     kind = type(value)
-    if kind in ROWS:
-        return [getattr(value, name) for name in _field_names(kind)]
-    if dataclasses.is_dataclass(value) and not isinstance(value, type):
-        return {name: to_record(getattr(value, name)) for name in _field_names(kind)}
+    if dataclasses.is_dataclass(kind):
+        return _encoder(kind)(value)
     if isinstance(value, tuple | list):
         return [to_record(v) for v in value]
     if isinstance(value, Mapping):
         return {str(k): to_record(v) for k, v in value.items()}
     return value
+
+
+@functools.cache
+def _encoder(cls: type) -> Callable[[Any], Any]:
+    """`to_record` for instances of the dataclass `cls`: its fields read at once, and only
+    those whose type hint is not a plain value passed on to `to_record`."""
+    names = _field_names(cls)
+    read = operator.attrgetter(*names)
+    if len(names) == 1:
+        return lambda value: _one_field(names[0], read(value), cls in ROWS)
+    if cls in ROWS:
+        return lambda value: list(read(value))
+    hints = _hints(cls)
+    nested = tuple(name for name in names if not _is_plain(hints[name]))
+
+    def encode(value: Any) -> dict[str, Any]:
+        record = dict(zip(names, read(value), strict=True))
+        for name in nested:
+            record[name] = to_record(record[name])
+        return record
+
+    return encode
+
+
+def _one_field(name: str, value: Any, row: bool) -> Any:
+    return [value] if row else {name: to_record(value)}
+
+
+def _is_plain(hint: Any) -> bool:
+    """True for a hint whose values `to_record` writes as they are."""
+    if hint in _PLAIN_SCHEMAS or typing.get_origin(hint) is typing.Literal:
+        return True
+    if typing.get_origin(hint) in (typing.Union, types.UnionType):
+        return all(a is type(None) or _is_plain(a) for a in typing.get_args(hint))
+    return False
 
 
 @functools.cache
