@@ -10,7 +10,9 @@ Usage (from the repository root)::
 
 Prints a Markdown table: rule, constant, value, whether -share and +share were caught, and
 the count of constants pinned. Each run is a fresh interpreter (`pytest -m "not sumo"
-tests/rules -x`), the constant set on the rule's class before the tests are collected.
+tests/rules -x`), the constant set on the rule's class before the tests are collected; a
+profile that sets the constant to its default (the shipped ones show every threshold at its
+default) sets the moved value instead, so that rule books built from a profile see the move.
 """
 
 from __future__ import annotations
@@ -23,9 +25,21 @@ from citydrive.rules.registry import RULE_CLASSES
 
 RUNNER = """
 import sys, pytest
+from citydrive.rules import profile
 from citydrive.rules.registry import RULE_CLASSES
 cls = RULE_CLASSES[{rule!r}]
+default = getattr(cls, {name!r})
 setattr(cls, {name!r}, {value!r})
+parse = profile.parse_profile
+
+def parse_moved(document, path):
+    loaded = parse(document, path)
+    setting = loaded.rules.get({rule!r})
+    if setting is not None and setting.thresholds.get({name!r}) == default:
+        setting.thresholds[{name!r}] = {value!r}
+    return loaded
+
+profile.parse_profile = parse_moved
 sys.exit(pytest.main(["-q", "-x", "-p", "no:cacheprovider", "-m", "not sumo", "tests/rules"]))
 """
 

@@ -12,6 +12,7 @@ from typing import Any, ClassVar
 
 from citydrive.physics.types import Controls
 from citydrive.rules.places import PlaceNames
+from citydrive.rules.thresholds import SECONDS, Threshold
 from citydrive.rules.violation import SEVERITIES, Violation
 
 
@@ -44,11 +45,13 @@ class RuleEvent:
 
 
 class Rule:
-    """Base of all rules. Subclasses set `rule_id`, `category`, their threshold constants,
-    and implement `check`."""
+    """Base of all rules. Subclasses set `rule_id`, `category`, their threshold constants
+    (SI) and the `tunables` among them, and implement `check`."""
 
     rule_id: ClassVar[str] = ""
     default_severity: ClassVar[str] = "minor"
+    tunables: ClassVar[tuple[Threshold, ...]] = ()
+    """The thresholds a profile may set, by key with its unit."""
 
     def __init__(self, facts: LessonFacts, severity: str | None = None, **thresholds: float):
         self.facts = facts
@@ -109,6 +112,11 @@ class WindowRule(Rule):
     """How long the end condition must hold before the window closes [s]."""
     COOL_DOWN: ClassVar[float] = 3.0
     """No new window this soon after one closed [s]."""
+    tunables = (
+        Threshold("enter_after", SECONDS, "ENTER_AFTER", "the fault must last this long to count"),
+        Threshold("exit_after", SECONDS, "EXIT_AFTER", "the fault is over once clear this long"),
+        Threshold("cool_down", SECONDS, "COOL_DOWN", "no new fault this soon after one ended"),
+    )
 
     def __init__(self, facts: LessonFacts, severity: str | None = None, **thresholds: float):
         super().__init__(facts, severity, **thresholds)

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from citydrive.rules.base import Rule, RuleEvent
+from citydrive.rules.thresholds import KM_PER_HOUR, SECONDS, Threshold
 
 
 class CollisionRule(Rule):
@@ -20,6 +21,17 @@ class CollisionRule(Rule):
     SEPARATION = 1.0
     """Contact with the same vehicle after at least this long without contact is a new
     collision [s]."""
+    tunables = (
+        Threshold(
+            "min_speed",
+            KM_PER_HOUR,
+            "MIN_SPEED",
+            "slower than this the car was standing (it was hit)",
+        ),
+        Threshold(
+            "separation", SECONDS, "SEPARATION", "contact after this long apart is a new one"
+        ),
+    )
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)

@@ -6,6 +6,15 @@ import math
 from typing import Any
 
 from citydrive.rules.base import Rule, RuleEvent, WindowRule, _Window
+from citydrive.rules.thresholds import (
+    DEGREES,
+    KM_PER_HOUR,
+    METRES,
+    METRES_PER_S2,
+    PERCENT,
+    SECONDS,
+    Threshold,
+)
 from citydrive.units import to_kmh, wrap_angle
 
 
@@ -26,6 +35,14 @@ class HarshBrakingRule(Rule):
     """[m/s]"""
     RELEASED = 1.5
     """The episode ends once the deceleration falls under this [m/s^2]."""
+    tunables = (
+        Threshold("limit_slow", METRES_PER_S2, "LIMIT_SLOW", "allowed braking when slow"),
+        Threshold("limit", METRES_PER_S2, "LIMIT", "allowed braking in between"),
+        Threshold("limit_fast", METRES_PER_S2, "LIMIT_FAST", "allowed braking when fast"),
+        Threshold("slow_below", KM_PER_HOUR, "SLOW_BELOW", "slower than this is slow"),
+        Threshold("fast_above", KM_PER_HOUR, "FAST_ABOVE", "faster than this is fast"),
+        Threshold("released", METRES_PER_S2, "RELEASED", "braking under this ends the stop"),
+    )
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)
@@ -109,6 +126,39 @@ class HesitationRule(WindowRule):
     """The car has moved off once it went faster than this [m/s]."""
     ENTER_AFTER = 10.0
     EXIT_AFTER = 2.0
+    tunables = (
+        Threshold(
+            "speed_share",
+            PERCENT,
+            "SPEED_SHARE",
+            "under this share of the speed the road allows is too slow",
+        ),
+        Threshold(
+            "lateral_acceleration",
+            METRES_PER_S2,
+            "LATERAL_ACCELERATION",
+            "comfortable sideways in a curve: the speed allowed there",
+        ),
+        Threshold(
+            "leader_headway",
+            SECONDS,
+            "LEADER_HEADWAY",
+            "a vehicle this close ahead in time sets the pace",
+        ),
+        Threshold("traffic_range", METRES, "TRAFFIC_RANGE", "traffic this far ahead ..."),
+        Threshold("traffic_side", METRES, "TRAFFIC_SIDE", "... this far to either side ..."),
+        Threshold(
+            "traffic_heading",
+            DEGREES,
+            "TRAFFIC_HEADING",
+            "... heading within this of the car sets the pace",
+        ),
+        Threshold(
+            "junction_clear", METRES, "JUNCTION_CLEAR", "the rule rests this close to a stop line"
+        ),
+        Threshold("moved_off", KM_PER_HOUR, "MOVED_OFF", "faster than this the car has moved off"),
+        *WindowRule.tunables,
+    )
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)
@@ -194,6 +244,7 @@ class RouteRule(Rule):
     default_severity = "advice"
     GRACE = 2.0
     """Off the route this long counts [s]."""
+    tunables = (Threshold("grace", SECONDS, "GRACE", "off the route this long counts"),)
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)

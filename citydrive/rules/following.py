@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from citydrive.rules.base import WindowRule, _Window
+from citydrive.rules.thresholds import KM_PER_HOUR, SECONDS, Threshold
 
 
 class FollowingDistanceRule(WindowRule):
@@ -18,6 +19,11 @@ class FollowingDistanceRule(WindowRule):
     """[m/s]"""
     ENTER_AFTER = 2.0
     EXIT_AFTER = 1.0
+    tunables = (
+        Threshold("min_headway", SECONDS, "MIN_HEADWAY", "time gap to the vehicle ahead, at least"),
+        Threshold("min_speed", KM_PER_HOUR, "MIN_SPEED", "slower the rule rests", positive=True),
+        *WindowRule.tunables,
+    )
 
     def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
         speed = snapshot.ego.speed

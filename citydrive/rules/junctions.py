@@ -6,6 +6,7 @@ import math
 from typing import Any
 
 from citydrive.rules.base import Rule, RuleEvent
+from citydrive.rules.thresholds import KM_PER_HOUR, METRES, METRES_PER_S2, SECONDS, Threshold
 from citydrive.world import link_states
 
 
@@ -19,6 +20,10 @@ class StopSignRule(Rule):
     """The full stop must happen this close to the line [m]."""
     STOPPED_SPEED = 0.1
     """A full stop [m/s]."""
+    tunables = (
+        Threshold("stop_zone", METRES, "STOP_ZONE", "the full stop must be this close to the line"),
+        Threshold("stopped_speed", KM_PER_HOUR, "STOPPED_SPEED", "this slow is a full stop"),
+    )
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)
@@ -74,6 +79,24 @@ class YieldRule(Rule):
     """How long after entering the foes are watched [s]."""
     FOE_RANGE = 40.0
     """Foes this close to the conflict point, and not past it, count [m]."""
+    tunables = (
+        Threshold(
+            "foe_deceleration",
+            METRES_PER_S2,
+            "FOE_DECELERATION",
+            "a road user with priority braking harder had to give way",
+        ),
+        Threshold(
+            "dangerous_deceleration",
+            METRES_PER_S2,
+            "DANGEROUS_DECELERATION",
+            "... and braking harder than this was put in danger",
+        ),
+        Threshold(
+            "watch_time", SECONDS, "WATCH_TIME", "how long after entering others are watched"
+        ),
+        Threshold("foe_range", METRES, "FOE_RANGE", "others this close to the conflict count"),
+    )
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)
@@ -147,6 +170,13 @@ class JunctionStopRule(Rule):
     """Standing this long counts [s]."""
     BLOCKED_GAP = 10.0
     """A leader this close means the car is held up, not at fault [m]."""
+    tunables = (
+        Threshold("stopped_speed", KM_PER_HOUR, "STOPPED_SPEED", "this slow is standing"),
+        Threshold("min_time", SECONDS, "MIN_TIME", "standing this long counts"),
+        Threshold(
+            "blocked_gap", METRES, "BLOCKED_GAP", "a vehicle ahead this close holds the car up"
+        ),
+    )
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)

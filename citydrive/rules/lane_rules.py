@@ -6,6 +6,7 @@ import math
 from typing import Any
 
 from citydrive.rules.base import WindowRule, _Window
+from citydrive.rules.thresholds import DEGREES, KM_PER_HOUR, METRES, SECONDS, Threshold
 
 
 class WrongWayRule(WindowRule):
@@ -27,6 +28,28 @@ class WrongWayRule(WindowRule):
     PASSING_SIDE = (1.0, 1.6)
     """... when it stands this far to the car's right [m, m per m of lane width], and the car
     is on a road with one lane each way (`LessonFacts.passable_roads`)."""
+    tunables = (
+        Threshold(
+            "heading_against",
+            DEGREES,
+            "HEADING_AGAINST",
+            "facing this far from the lane's direction is against it",
+        ),
+        Threshold("min_speed", KM_PER_HOUR, "MIN_SPEED", "slower movement is not counted"),
+        Threshold(
+            "passing_ahead",
+            METRES,
+            "PASSING_AHEAD",
+            "a broken-down car this far ahead is being passed",
+        ),
+        Threshold(
+            "passing_behind",
+            METRES,
+            "PASSING_BEHIND",
+            "... and still is until the car is this far past it",
+        ),
+        *WindowRule.tunables,
+    )
 
     def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
         if snapshot.lane_id is None or snapshot.in_junction or snapshot.heading_error is None:
@@ -86,6 +109,13 @@ class OffRoadRule(WindowRule):
     """The episode ends once the car is back within this of the edge [m]."""
     ENTER_AFTER = 0.3
     EXIT_AFTER = 1.0
+    tunables = (
+        Threshold(
+            "margin", METRES, "MARGIN", "a corner this far beyond the edge of the road counts"
+        ),
+        Threshold("back_on", METRES, "BACK_ON", "back within this of the edge ends the fault"),
+        *WindowRule.tunables,
+    )
 
     def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
         beyond = getattr(snapshot, "off_road_distance", None)
@@ -129,6 +159,23 @@ class LaneKeepingRule(WindowRule):
     off-road rule's fault, even while the snapshot still names a lane; the rule rests [m]."""
     ENTER_AFTER = 1.0
     EXIT_AFTER = 1.0
+    tunables = (
+        Threshold("max_offset", METRES, "MAX_OFFSET", "allowed offset from the lane centre"),
+        Threshold("max_heading_error", DEGREES, "MAX_HEADING_ERROR", "allowed angle to the lane"),
+        Threshold("min_speed", KM_PER_HOUR, "MIN_SPEED", "slower (manoeuvring) the rule rests"),
+        Threshold(
+            "lane_change_grace", SECONDS, "LANE_CHANGE_GRACE", "rests this long after indicating"
+        ),
+        Threshold("new_lane_grace", SECONDS, "NEW_LANE_GRACE", "rests this long on a new lane"),
+        Threshold("off_road_grace", SECONDS, "OFF_ROAD_GRACE", "rests this long back on the road"),
+        Threshold(
+            "off_road_rest",
+            METRES,
+            "OFF_ROAD_REST",
+            "rests this far beyond the edge (an off-road fault)",
+        ),
+        *WindowRule.tunables,
+    )
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)

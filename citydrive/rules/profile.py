@@ -1,8 +1,9 @@
 """Rule profiles (`citydrive/rules/profiles/*.yaml`): which rules run, with what thresholds
-and severities, and how a lesson is judged."""
+(by keys with units, `Rule.tunables`) and severities, and how a lesson is judged."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -31,7 +32,8 @@ class RuleSetting:
     mark: str | None = None
     """The Turkish form's colour: red, yellow or blue."""
     thresholds: dict[str, float] = field(default_factory=dict)
-    """Overrides of the rule's named constants."""
+    """Overrides of the rule's constants, by constant name, SI (written in the profile by
+    key with unit, `Rule.tunables`)."""
 
 
 @dataclass(frozen=True)
@@ -97,13 +99,35 @@ def parse_profile(document: Any, path: Path) -> Profile:
         mark = entry.get("mark")
         if mark is not None and mark not in MARKS:
             raise fail(f"rules.{rule_id}.mark", f"one of {', '.join(MARKS)}", mark)
-        thresholds = entry.get("thresholds", {})
-        for name, value in thresholds.items():
-            if not hasattr(RULE_CLASSES[rule_id], name) or not isinstance(value, int | float):
-                raise fail(
-                    f"rules.{rule_id}.thresholds.{name}",
-                    "a named constant of the rule and a number",
-                    value,
-                )
-        rules[rule_id] = RuleSetting(severity, str(entry["category"]), mark, dict(thresholds))
+        thresholds = _thresholds(
+            RULE_CLASSES[rule_id], entry.get("thresholds"), f"rules.{rule_id}.thresholds", fail
+        )
+        rules[rule_id] = RuleSetting(severity, str(entry["category"]), mark, thresholds)
     return Profile(path.stem, str(document["title"]), document["scheme"], dict(limits), rules)
+
+
+def _thresholds(
+    rule: Any, given: Any, where: str, fail: Callable[..., ProfileFileError]
+) -> dict[str, float]:
+    """A rule's `thresholds:` (keys with units, `rule.tunables`) as SI values by constant
+    name; `where` is its key path."""
+    tunables = {threshold.key: threshold for threshold in rule.tunables}
+    keys = f"the keys of {rule.rule_id}: {', '.join(tunables) or 'none'}"
+    given = {} if given is None else given
+    if not isinstance(given, dict):
+        raise fail(where, f"a mapping of threshold keys to numbers ({keys})", given)
+    values = {}
+    for key, value in given.items():
+        threshold = tunables.get(key)
+        if threshold is None:
+            renamed = next((t for t in rule.tunables if t.constant == key), None)
+            if renamed is None:
+                raise fail(f"{where}.{key}", f"a threshold key ({keys})")
+            raise fail(
+                f"{where}.{key}",
+                f"{renamed.key} [{renamed.unit.label}], the key that replaces {key} ({keys})",
+            )
+        if not threshold.accepts(value):
+            raise fail(f"{where}.{key}", threshold.expected, value)
+        values[threshold.constant] = threshold.to_si(value)
+    return values

@@ -6,6 +6,7 @@ from typing import Any
 
 from citydrive.physics.types import TURN_SIDES
 from citydrive.rules.base import Rule, RuleEvent
+from citydrive.rules.thresholds import KM_PER_HOUR, METRES, SECONDS, Threshold
 
 
 class IndicatorRule(Rule):
@@ -30,6 +31,29 @@ class IndicatorRule(Rule):
     """A lane change counts once the front bumper is this far inside the new lane [m]."""
     SWERVE_TIME = 5.0
     """Back into the lane left without signalling within this is one swerve, one fault [s]."""
+    tunables = (
+        Threshold("min_time", SECONDS, "MIN_TIME", "indicate at least this long before ..."),
+        Threshold("min_distance", METRES, "MIN_DISTANCE", "... or this far before"),
+        Threshold(
+            "move_off_standing",
+            SECONDS,
+            "MOVE_OFF_STANDING",
+            "standing this long, then going, is moving off",
+        ),
+        Threshold(
+            "kerb_offset", METRES, "KERB_OFFSET", "this far right of the lane centre is pulled over"
+        ),
+        Threshold("moving_speed", KM_PER_HOUR, "MOVING_SPEED", "faster than this is moving"),
+        Threshold(
+            "lane_change_hysteresis",
+            METRES,
+            "LANE_CHANGE_HYSTERESIS",
+            "a lane change counts this far inside the new lane",
+        ),
+        Threshold(
+            "swerve_time", SECONDS, "SWERVE_TIME", "back within this is one swerve, one fault"
+        ),
+    )
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from citydrive.rules.base import Rule, RuleEvent
+from citydrive.rules.thresholds import METRES, METRES_PER_S2, SECONDS, TIMES, Threshold
 from citydrive.world import link_states
 
 
@@ -18,6 +19,11 @@ class RedLightRule(Rule):
     default_severity = "serious"
     OVER_LINE = 2.0
     """The front bumper this far beyond the stop line has crossed it [m]."""
+    tunables = (
+        Threshold(
+            "over_line", METRES, "OVER_LINE", "the front this far over the stop line has crossed it"
+        ),
+    )
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)
@@ -94,6 +100,19 @@ class AmberRule(Rule):
     """[s]"""
     EASILY_FACTOR = 2.0
     """Serious when the room to stop was this many times what was needed [-]."""
+    tunables = (
+        Threshold(
+            "deceleration",
+            METRES_PER_S2,
+            "DECELERATION",
+            "comfortable braking to stop at the line",
+            positive=True,
+        ),
+        Threshold("reaction_time", SECONDS, "REACTION_TIME", "before the braking begins"),
+        Threshold(
+            "serious_room", TIMES, "EASILY_FACTOR", "serious with this many times the room needed"
+        ),
+    )
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from citydrive.rules.base import WindowRule, _Window
+from citydrive.rules.thresholds import KM_PER_HOUR, PERCENT, Threshold
 from citydrive.units import KMH, from_kmh, to_kmh
 
 
@@ -24,6 +25,24 @@ class SpeedingRule(WindowRule):
     """... and dangerous [-]."""
     ENTER_AFTER = 1.0
     EXIT_AFTER = 0.3
+    tunables = (
+        Threshold(
+            "tolerance",
+            KM_PER_HOUR,
+            "TOLERANCE_ABSOLUTE",
+            "excess over the limit ignored, at least",
+        ),
+        Threshold(
+            "tolerance", PERCENT, "TOLERANCE_RELATIVE", "... or this share of the limit if more"
+        ),
+        Threshold(
+            "serious_above", PERCENT, "SERIOUS_ABOVE", "a peak this far over the limit is serious"
+        ),
+        Threshold(
+            "dangerous_above", PERCENT, "DANGEROUS_ABOVE", "... and this far over, dangerous"
+        ),
+        *WindowRule.tunables,
+    )
 
     def __init__(self, *args: Any, **kwargs: Any):
         super().__init__(*args, **kwargs)
@@ -51,15 +70,16 @@ class SpeedingRule(WindowRule):
         limit = self._limit(snapshot)
         if limit is None:
             return False, True, 0.0
-        speed = abs(snapshot.ego.speed)
-        tolerance = max(self.TOLERANCE_ABSOLUTE, self.TOLERANCE_RELATIVE * limit)
-        excess = speed - limit
-        return excess > tolerance, excess <= 0.0, excess
+        excess = abs(snapshot.ego.speed) - limit
+        return excess > self.tolerance(limit), excess <= 0.0, excess
+
+    def tolerance(self, limit: float) -> float:
+        """The excess over `limit` [m/s] that is tolerated [m/s]."""
+        return max(self.TOLERANCE_ABSOLUTE, self.TOLERANCE_RELATIVE * limit)
 
     def threshold_value(self, snapshot: Any) -> float:
         """The excess over the limit that is tolerated [m/s], in the unit of `measured`."""
-        limit = self._limit_now or 0.0
-        return max(self.TOLERANCE_ABSOLUTE, self.TOLERANCE_RELATIVE * limit)
+        return self.tolerance(self._limit_now or 0.0)
 
     def track(self, window: _Window, snapshot: Any) -> None:
         window.context.setdefault("limit_kmh", round(to_kmh(self._limit_now or 0.0), 1))
