@@ -1,8 +1,9 @@
 """The instructor console (`citydrive watch`): plain lines on stdout, typed lines from stdin,
 so it works in any terminal and in tmux.
 
-It prints a status line once every `every` seconds of lesson time (speed, limit, gear,
-rpm, road), every warning, violation and message as it comes, and what the server says.
+It prints a status line once every `every` seconds of lesson time (speed, limit, over it by
+more than the lesson's speeding rule tolerates, gear, rpm, road), every warning, violation
+and message as it comes, and what the server says.
 A typed line goes to the candidate; ``/pause``, ``/resume``, ``/end``, ``/note TEXT``,
 ``/amber``, ``/breakdown`` and ``/priority`` (drills), ``/help`` and ``/quit`` are commands. The
 rendering functions are pure.
@@ -16,6 +17,9 @@ from dataclasses import dataclass
 from typing import Any, TextIO
 
 from citydrive.lesson.drills import DRILLS
+from citydrive.rules.base import LessonFacts
+from citydrive.rules.profile import load_profile
+from citydrive.rules.speeding import SpeedingRule
 from citydrive.units import KMH_PER_M_S
 
 HELP = (
@@ -64,10 +68,23 @@ def _kmh(value: float | None) -> str:
     return "  -" if value is None else f"{value * KMH_PER_M_S:3.0f}"
 
 
-def status_line(tick: dict[str, Any]) -> str:
-    """One line about the car now: time, speed, limit, gear, rpm and road."""
+def speeding_rule(lesson: dict[str, Any]) -> SpeedingRule:
+    """The lesson's speeding rule as the server runs it, from the hello's `lesson`: under
+    its profile, for its car."""
+    setting = load_profile(lesson["profile"]).rules["speeding"]
+    facts = LessonFacts(lesson["car_length"], lesson["car_width"], tuple(lesson["route"]))
+    return SpeedingRule(facts, setting.severity, **setting.thresholds)
+
+
+def status_line(tick: dict[str, Any], speeding: SpeedingRule | None = None) -> str:
+    """One line about the car now: time, speed, limit, gear, rpm and road; OVER when over the
+    limit by more than `speeding` tolerates (None: the lesson's rule is not known yet)."""
     speed, limit = tick["speed"], tick["road"]["limit"]
-    over = limit is not None and speed > limit + 0.5
+    over = (
+        limit is not None
+        and speeding is not None
+        and abs(speed) - limit > speeding.tolerance(limit)
+    )
     gear = {-1: "R", 0: "N"}.get(tick["gear"], str(tick["gear"]))
     road = tick["road"]["edge"] or "off the road"
     return (
@@ -124,16 +141,20 @@ class ConsoleView:
     def __init__(self, every: float = 1.0):
         self.every = every
         self._next_status: float | None = None
+        self._speeding: SpeedingRule | None = None
+        """The lesson's speeding rule, once a hello describes the lesson."""
 
     def lines_for(self, message: dict[str, Any]) -> list[str]:
         """The lines to print for one decoded server message."""
+        if message.get("type") == "hello" and message.get("lesson") is not None:
+            self._speeding = speeding_rule(message["lesson"])
         if message.get("type") != "tick":
             shown = server_line(message)
             return [] if shown is None else [shown]
         lines = event_lines(message)
         t = message["t"]
         if self._next_status is None or t >= self._next_status - 1e-9:
-            lines.insert(0, status_line(message))
+            lines.insert(0, status_line(message, self._speeding))
             self._next_status = t + self.every
         return lines
 

@@ -67,6 +67,7 @@ def lesson_summary(info: Any, origin: tuple[float, float, float]) -> dict[str, A
         "car_length": getattr(car, "length", None),
         "car_width": getattr(car, "width", None),
         "engine": getattr(spec, "engine", None),
+        "profile": getattr(spec, "profile", None),
         "seed": getattr(spec, "seed", None),
         "network": None if network is None else str(network),
         "route": list(info.route),

@@ -22,6 +22,8 @@ from server_helpers import (
 from citydrive.cli import server_commands
 from citydrive.cli.main import main
 from citydrive.lesson.log import read_log
+from citydrive.rules.base import LessonFacts
+from citydrive.rules.speeding import SpeedingRule
 from citydrive.server.console import (
     ConsoleInput,
     ConsoleView,
@@ -29,10 +31,12 @@ from citydrive.server.console import (
     parse_input,
     run_console,
     server_line,
+    speeding_rule,
     status_line,
 )
 from citydrive.server.protocol import end_message, error_message, parse_paper_line, pause_message
 from citydrive.server.stream import StreamClient
+from citydrive.units import KMH
 
 
 def _tick(t=12.3, speed=15.0, limit=13.889, gear=3, edge="J4_J1", **events):
@@ -49,12 +53,44 @@ def _tick(t=12.3, speed=15.0, limit=13.889, gear=3, edge="J4_J1", **events):
     }
 
 
+LESSON = {
+    "name": "First drive",
+    "car": "civic",
+    "engine": "ann",
+    "seed": 1,
+    "profile": "uk",
+    "car_length": 4.5,
+    "car_width": 1.8,
+    "route": ["J4_J1"],
+}
+"""What the hello says of the lesson, as far as the console reads it."""
+
+
 def test_status_line_shows_speed_limit_gear_and_road():
-    line = status_line(_tick())
+    line = status_line(_tick(), speeding_rule(LESSON))
     assert line == ("t=   12.3 s   54.0 km/h  limit  50 km/h  OVER  gear  3   2150 rpm  J4_J1")
-    calm = status_line(_tick(speed=5.0, limit=None, gear=-1, edge=None))
+    calm = status_line(_tick(speed=5.0, limit=None, gear=-1, edge=None), speeding_rule(LESSON))
     assert "limit   - km/h" in calm and "OVER" not in calm
     assert "gear  R" in calm and calm.endswith("off the road")
+
+
+def test_over_the_limit_is_what_the_lessons_speeding_rule_tolerates():
+    """OVER from more than the profile's speeding tolerance, max(3 km/h, 5 %) in both shipped
+    profiles; before the hello names the lesson's profile, never."""
+    for profile in ("uk", "tr"):
+        rule = speeding_rule({**LESSON, "profile": profile})
+        assert "OVER" not in status_line(_tick(speed=52.9 * KMH), rule)
+        assert "OVER" in status_line(_tick(speed=53.1 * KMH), rule)
+        assert "OVER" in status_line(_tick(speed=105.3 * KMH, limit=100 * KMH), rule)
+        assert "OVER" not in status_line(_tick(speed=104.9 * KMH, limit=100 * KMH), rule)
+    lenient = SpeedingRule(LessonFacts(4.5, 1.8), TOLERANCE_ABSOLUTE=5 * KMH)
+    assert "OVER" not in status_line(_tick(speed=54.0 * KMH), lenient)
+    view = ConsoleView()
+    assert "OVER" not in view.lines_for(_tick(t=0.1))[0]
+    assert view.lines_for({"type": "hello", "lesson": LESSON}) == [
+        "lesson 'First drive': car civic, engine ann, seed 1"
+    ]
+    assert "OVER" in view.lines_for(_tick(t=1.1))[0]
 
 
 def test_events_and_server_lines():

@@ -86,6 +86,7 @@ def test_json_lines_validate_and_carry_the_whole_tick(tmp_path):
         assert message["v"] == 1
     hellos = client.json_lines("hello")
     assert len(hellos) == 2 and hellos[1]["lesson"]["name"] == spec.name
+    assert hellos[1]["lesson"]["profile"] == spec.profile
     assert hellos[1]["lesson"]["route"] == list(recorder.info.route)
     ticks = client.json_lines("tick")
     assert [m["t"] for m in ticks] == [tick["t"] for tick in log.ticks]
