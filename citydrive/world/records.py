@@ -42,37 +42,47 @@ def to_record(value: Any) -> Any:
 
 @functools.cache
 def _encoder(cls: type) -> Callable[[Any], Any]:
-    """`to_record` for instances of the dataclass `cls`: its fields read at once, and only
-    those whose type hint is not a plain value passed on to `to_record`."""
+    """`to_record` for instances of the dataclass `cls`: its fields read at once, each
+    written by a converter chosen once from its type hint."""
     names = _field_names(cls)
-    read = operator.attrgetter(*names)
-    if len(names) == 1:
-        return lambda value: _one_field(names[0], read(value), cls in ROWS)
     if cls in ROWS:
-        return lambda value: list(read(value))
+        read_row = operator.attrgetter(*names)
+        return lambda value: list(read_row(value))
     hints = _hints(cls)
-    nested = tuple(name for name in names if not _is_plain(hints[name]))
+    converters = tuple(
+        (name, convert) for name in names if (convert := _converter(hints[name])) is not None
+    )
 
     def encode(value: Any) -> dict[str, Any]:
-        record = dict(zip(names, read(value), strict=True))
-        for name in nested:
-            record[name] = to_record(record[name])
+        record = {name: getattr(value, name) for name in names}
+        for name, convert in converters:
+            field_value = record[name]
+            if field_value is not None:
+                record[name] = convert(field_value)
         return record
 
     return encode
 
 
-def _one_field(name: str, value: Any, row: bool) -> Any:
-    return [value] if row else {name: to_record(value)}
-
-
-def _is_plain(hint: Any) -> bool:
-    """True for a hint whose values `to_record` writes as they are."""
-    if hint in _PLAIN_SCHEMAS or typing.get_origin(hint) is typing.Literal:
-        return True
-    if typing.get_origin(hint) in (typing.Union, types.UnionType):
-        return all(a is type(None) or _is_plain(a) for a in typing.get_args(hint))
-    return False
+def _converter(hint: Any) -> Callable[[Any], Any] | None:
+    """How `to_record` writes a non-None value of a field typed `hint`; None when it writes
+    the value as it is (plain values)."""
+    origin = typing.get_origin(hint)
+    if hint in _PLAIN_SCHEMAS or origin is typing.Literal:
+        return None
+    if origin in (typing.Union, types.UnionType):
+        options = [a for a in typing.get_args(hint) if a is not type(None)]
+        return _converter(options[0]) if len(options) == 1 else to_record
+    if dataclasses.is_dataclass(hint):
+        return _encoder(hint)
+    if origin is tuple:
+        args = typing.get_args(hint)
+        if args and args[0] is not Any and _converter(args[0]) is None:
+            return list
+        if args and dataclasses.is_dataclass(args[0]):
+            item = _encoder(args[0])
+            return lambda values: [item(v) for v in values]
+    return to_record
 
 
 @functools.cache
