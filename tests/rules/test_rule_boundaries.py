@@ -3,15 +3,26 @@ the threshold by 20 % fails a test (`tools/mutate_thresholds.py` checks it)."""
 
 from __future__ import annotations
 
-import pytest
-from rule_snapshots import drive, leader, snap
+import math
+from collections.abc import Callable
+from typing import NamedTuple
 
+import pytest
+from rule_snapshots import drive, entry, in_junction, leader, leaving, snap
+
+from citydrive.physics import Controls
 from citydrive.rules.base import LessonFacts
 from citydrive.rules.collision import CollisionRule
-from citydrive.rules.control import HarshBrakingRule
+from citydrive.rules.control import HarshBrakingRule, HesitationRule, RouteRule
 from citydrive.rules.following import FollowingDistanceRule
+from citydrive.rules.junctions import JunctionStopRule
+from citydrive.rules.lane_rules import LaneKeepingRule, OffRoadRule, WrongWayRule
+from citydrive.rules.signalling import IndicatorRule
+from citydrive.rules.speeding import SpeedingRule
+from citydrive.world.snapshot import WorldSnapshot
 
 FACTS = LessonFacts(car_length=4.4, car_width=1.7, route_edges=("E", "F"))
+KMH = 1 / 3.6
 
 
 def _ticks(start: float, seconds: float) -> list[float]:
@@ -85,11 +96,6 @@ def test_a_collision_is_the_cars_fault_from_0_1_m_s():
 
 def _turn_signalled_for(seconds: float, speed: float) -> list:
     """Right indicator on `seconds` before the stop line of a right turn at `speed`."""
-    from rule_snapshots import entry, in_junction, leaving
-
-    from citydrive.physics import Controls
-    from citydrive.rules.signalling import IndicatorRule
-
     rule = IndicatorRule(FACTS)
     decided = []
     line = 5.0
@@ -119,13 +125,9 @@ def test_or_thirty_metres_before_it():
 
 
 def _slow_for(seconds: float) -> list:
-    from rule_snapshots import snap as at
-
-    from citydrive.rules.control import HesitationRule
-
-    moving = [at(t, 10.0) for t in _ticks(0.1, 3.0)]
-    slow = [at(t, 1.0) for t in _ticks(3.1, seconds)]
-    back = [at(t, 10.0) for t in _ticks(3.1 + seconds, 3.0)]
+    moving = [snap(t, 10.0) for t in _ticks(0.1, 3.0)]
+    slow = [snap(t, 1.0) for t in _ticks(3.1, seconds)]
+    back = [snap(t, 10.0) for t in _ticks(3.1 + seconds, 3.0)]
     return drive(HesitationRule(FACTS), moving + slow + back)
 
 
@@ -142,11 +144,8 @@ def test_hesitation_needs_ten_seconds_too_slow():
     [(64.0, "minor"), (66.5, "serious"), (74.0, "serious"), (76.5, "dangerous")],
 )
 def test_speeding_severity_bands_on_a_50_road(peak_kmh, severity):
-    from citydrive.rules.speeding import SpeedingRule
-
-    kmh = 1 / 3.6
-    fast = [snap(t, peak_kmh * kmh) for t in _ticks(0.1, 3.0)]
-    back = [snap(t, 45.0 * kmh) for t in _ticks(3.1, 2.0)]
+    fast = [snap(t, peak_kmh * KMH) for t in _ticks(0.1, 3.0)]
+    back = [snap(t, 45.0 * KMH) for t in _ticks(3.1, 2.0)]
     (found,) = drive(SpeedingRule(FACTS), fast + back)
     assert found.severity == severity
 
@@ -155,8 +154,6 @@ def test_speeding_severity_bands_on_a_50_road(peak_kmh, severity):
 
 
 def _drifting(offset: float, speed: float = 10.0, heading: float = 0.0) -> list:
-    from citydrive.rules.lane_rules import LaneKeepingRule
-
     drifted = [
         snap(t, speed, lateral_offset=offset, heading_error=heading) for t in _ticks(0.1, 3.0)
     ]
@@ -183,10 +180,6 @@ def test_lane_keeping_fires_on_a_heading_over_0_5_rad_to_the_lane():
 
 
 def _standing_in_junction(seconds: float, speed: float = 0.0) -> list:
-    from rule_snapshots import in_junction
-
-    from citydrive.rules.junctions import JunctionStopRule
-
     inside = [in_junction(t, speed) for t in _ticks(0.1, seconds)]
     out = [snap(t, 5.0) for t in _ticks(0.1 + seconds, 1.0)]
     return drive(JunctionStopRule(FACTS), inside + out)
@@ -206,8 +199,6 @@ def test_creeping_in_a_junction_under_0_5_m_s_is_standing():
 
 
 def test_leaving_the_route_counts_after_two_seconds_off_it():
-    from citydrive.rules.control import RouteRule
-
     def off_for(seconds: float) -> list:
         rule = RouteRule(FACTS)
         ticks = [snap(t, 8.0) for t in _ticks(0.1, 1.0)]
@@ -226,10 +217,6 @@ def test_leaving_the_route_counts_after_two_seconds_off_it():
 
 
 def _against(heading_deg: float, seconds: float = 2.0) -> list:
-    import math
-
-    from citydrive.rules.lane_rules import WrongWayRule
-
     ahead = [snap(t, 8.0) for t in _ticks(0.1, 1.0)]
     wrong = [snap(t, 8.0, heading_error=math.radians(heading_deg)) for t in _ticks(1.1, seconds)]
     back = [snap(t, 8.0) for t in _ticks(1.1 + seconds, 2.0)]
@@ -241,3 +228,126 @@ def test_wrong_way_needs_a_heading_over_120_degrees_for_a_second():
     assert [v.rule for v in _against(175.0, seconds=1.3)] == ["wrong_way"]
     assert _against(115.0) == []
     assert [v.rule for v in _against(125.0)] == ["wrong_way"]
+
+
+# --- window timings: open after ENTER_AFTER, close after EXIT_AFTER clear, cool down 3 s ------
+
+DT = 0.01
+"""Tick of the window tests [s]: fine enough that no threshold falls between two ticks."""
+
+
+class Window(NamedTuple):
+    """A continuous fault: its snapshots with and without the fault, and the times the rule
+    book gives it [s]."""
+
+    rule: type
+    fault: Callable[[float], WorldSnapshot]
+    clear: Callable[[float], WorldSnapshot]
+    enter_after: float
+    exit_after: float
+
+
+WINDOWS = [
+    Window(SpeedingRule, lambda t: snap(t, 60 * KMH), lambda t: snap(t, 45 * KMH), 1.0, 0.3),
+    Window(
+        FollowingDistanceRule,
+        lambda t: snap(t, 12.0, leader=leader(6.0, 12.0)),
+        lambda t: snap(t, 12.0, leader=leader(24.0, 12.0)),
+        2.0,
+        1.0,
+    ),
+    Window(HesitationRule, lambda t: snap(t, 1.0), lambda t: snap(t, 10.0), 10.0, 2.0),
+    Window(
+        LaneKeepingRule,
+        lambda t: snap(t, 10.0, lateral_offset=1.0),
+        lambda t: snap(t, 10.0),
+        1.0,
+        1.0,
+    ),
+    Window(
+        OffRoadRule,
+        lambda t: snap(t, 8.0, off_road_distance=1.0),
+        lambda t: snap(t, 8.0, off_road_distance=0.0),
+        0.3,
+        1.0,
+    ),
+    Window(
+        WrongWayRule,
+        lambda t: snap(t, 8.0, heading_error=math.pi),
+        lambda t: snap(t, 8.0),
+        1.0,
+        1.0,
+    ),
+]
+WINDOW_IDS = [w.rule.rule_id for w in WINDOWS]
+
+
+def _hold(rule, build, start: float, seconds: float, decided: list, controls=None) -> float:
+    """Feed `build(t)` every `DT` from `start` to `start + seconds`; returns the last t."""
+    t = start
+    for k in range(round(seconds / DT) + 1):
+        t = round(start + k * DT, 2)
+        decided += [e.violation for e in rule.check(build(t), controls or Controls()) if e.final]
+    return t
+
+
+def _window_start(case: Window, decided: list):
+    """The rule, clear for 1 s (moving off), then the fault for twice its time; and the last
+    t."""
+    rule = case.rule(FACTS)
+    t = _hold(rule, case.clear, DT, 1.0, decided)
+    return rule, _hold(rule, case.fault, t + DT, 2 * case.enter_after, decided)
+
+
+def _held_for(case: Window, seconds: float) -> list:
+    """The fault for `seconds` after a second clear, then clear for 5 s."""
+    rule, decided = case.rule(FACTS), []
+    t = _hold(rule, case.clear, DT, 1.0, decided)
+    t = _hold(rule, case.fault, t + DT, seconds, decided)
+    t = _hold(rule, case.clear, t + DT, 5.0, decided)
+    return decided + [e.violation for e in rule.finish(case.clear(t))]
+
+
+def _dip_ends_it(case: Window, seconds: float) -> bool:
+    """The fault, clear for `seconds`, the fault for 1 s more, then clear: True when the
+    fault's window ended where the dip began."""
+    decided: list = []
+    rule, t = _window_start(case, decided)
+    dip = t + DT
+    t = _hold(rule, case.clear, dip, seconds, decided)
+    t = _hold(rule, case.fault, t + DT, 1.0, decided)
+    t = _hold(rule, case.clear, t + DT, 5.0, decided)
+    (first, *_) = decided + [e.violation for e in rule.finish(case.clear(t))]
+    return first.t_end == pytest.approx(dip)
+
+
+def _again_after(case: Window, gap: float) -> int:
+    """The fault, clear until its window closes and `gap` s more, then the fault again a
+    little over its time: the faults decided."""
+    decided: list = []
+    rule, t = _window_start(case, decided)
+    for _ in range(1000):
+        if decided:
+            break
+        t = _hold(rule, case.clear, t + DT, 0.0, decided)
+    t = _hold(rule, case.clear, t + DT, gap - 2 * DT, decided)
+    t = _hold(rule, case.fault, t + DT, case.enter_after + 0.15, decided)
+    return len(decided + [e.violation for e in rule.finish(case.fault(t))])
+
+
+@pytest.mark.parametrize("case", WINDOWS, ids=WINDOW_IDS)
+def test_a_fault_window_opens_once_the_fault_held_its_time(case):
+    assert _held_for(case, case.enter_after * 0.9) == []
+    assert [v.rule for v in _held_for(case, case.enter_after * 1.1)] == [case.rule.rule_id]
+
+
+@pytest.mark.parametrize("case", WINDOWS, ids=WINDOW_IDS)
+def test_a_fault_window_closes_once_clear_for_its_time(case):
+    assert not _dip_ends_it(case, case.exit_after * 0.9)
+    assert _dip_ends_it(case, case.exit_after * 1.1)
+
+
+@pytest.mark.parametrize("case", WINDOWS, ids=WINDOW_IDS)
+def test_no_new_fault_window_within_three_seconds_of_the_last(case):
+    assert _again_after(case, 2.7) == 1
+    assert _again_after(case, 3.3) == 2
