@@ -29,18 +29,23 @@ def test_data_folders_are_the_repository_folders_in_a_checkout():
 
 def test_citydrive_as_imported_from_elsewhere_finds_its_cars_and_lessons(tmp_path):
     """Run from a folder outside the checkout, Python imports the installed citydrive (in CI
-    a plain, not editable, install): it must find the six cars and the shipped lessons."""
+    a plain, not editable, install): it must load every car and find every lesson the
+    checkout has."""
+    import json
     import subprocess
     import sys
 
     probe = (
-        "import citydrive; from citydrive.cars import load_cars; "
+        "import citydrive, json; from citydrive.cars import load_cars; "
         "from citydrive.lesson.catalogue import lesson_files; "
-        "print(citydrive.__file__, len(load_cars()), len(lesson_files()))"
+        "print(json.dumps([citydrive.__file__, [c.name for c in load_cars()], "
+        "sorted(lesson_files())]))"
     )
     done = subprocess.run(
         [sys.executable, "-c", probe], cwd=tmp_path, capture_output=True, text=True, timeout=60
     )
     assert done.returncode == 0, done.stderr
-    where, cars, lessons = done.stdout.split()
-    assert (int(cars), int(lessons) >= 4) == (6, True), where
+    where, cars, lessons = json.loads(done.stdout)
+    assert cars == sorted(p.stem for p in (ROOT / "cars").glob("*.yaml")), where
+    assert lessons == sorted(p.stem for p in (ROOT / "networks").glob("*/lessons/*.yaml")), where
+    assert "civic" in cars and "first-drive" in lessons, where

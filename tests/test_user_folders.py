@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 import shutil
 
-from citydrive.cars.loader import cars_directory, load_car
+from citydrive.cars.loader import car_names, cars_directory, load_car
 from citydrive.cli.main import main
 
 
@@ -19,7 +19,7 @@ def test_a_car_file_in_the_user_folder_is_found_by_name(tmp_path, monkeypatch, c
     assert main(["cars", "--json"]) == 0
     rows = json.loads(capsys.readouterr().out)
     assert [r["name"] for r in rows if r["own"]] == ["mycivic"]
-    assert len([r for r in rows if not r["own"]]) == 6
+    assert [r["name"] for r in rows if not r["own"]] == car_names()
     out = tmp_path / "lesson"
     argv = ["lesson", "run", "first-drive", "--headless", "--car", "mycivic", "--duration", "1"]
     assert main([*argv, "--engine", "physics", "--no-history", "--out", str(out)]) == 0

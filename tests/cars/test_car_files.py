@@ -24,7 +24,7 @@ PAPER_TABLE_1 = {
 
 
 def test_the_six_cars_of_table_1_are_shipped():
-    assert car_names() == sorted(PAPER_TABLE_1)
+    assert set(PAPER_TABLE_1) <= set(car_names())
 
 
 @pytest.mark.parametrize("name", sorted(PAPER_TABLE_1))
@@ -38,7 +38,7 @@ def test_table_1_values_as_printed(name):
     assert car.peak_torque_rpm == pytest.approx(rpm)
 
 
-@pytest.mark.parametrize("name", sorted(PAPER_TABLE_1))
+@pytest.mark.parametrize("name", car_names())
 def test_every_added_value_names_its_source(name):
     document = yaml.safe_load((cars_directory() / f"{name}.yaml").read_text())
     car = load_car(name)

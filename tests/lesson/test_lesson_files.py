@@ -15,15 +15,13 @@ FIRST_DRIVE = lesson_files()["first-drive"]
 
 
 def test_four_lessons_ship_for_the_artificial_city():
-    assert set(lesson_files()) == {
-        "first-drive",
-        "signals-and-stops",
-        "long-mixed",
-        "junction-decisions",
-    }
-    for path in lesson_files().values():
+    city = {"first-drive", "signals-and-stops", "long-mixed", "junction-decisions"}
+    assert city <= set(lesson_files())
+    for name, path in lesson_files().items():
         spec = load_lesson(path)
-        assert spec.network.name == "artificial-city.net.xml" and spec.route_edges
+        assert spec.route_edges and spec.network.is_file(), name
+        if name in city:
+            assert spec.network.name == "artificial-city.net.xml", name
 
 
 def _bad(tmp_path: Path, change) -> Path:

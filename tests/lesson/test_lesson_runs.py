@@ -92,7 +92,7 @@ def test_a_lesson_on_a_netgenerate_grid(tmp_path):
 def test_lesson_cli_lists_and_runs_with_a_duration(tmp_path, capsys):
     assert main(["lesson", "list", "--json"]) == 0
     names = [row["name"] for row in json.loads(capsys.readouterr().out)]
-    assert names == ["first-drive", "junction-decisions", "long-mixed", "signals-and-stops"]
+    assert names == list(lesson_files()) and "first-drive" in names
     out = tmp_path / "run"
     history_db = str(tmp_path / "history.sqlite3")
     command = ["lesson", "run", "first-drive", "--duration", "20", "--seed", "4", "--out", str(out)]

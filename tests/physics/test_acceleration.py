@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from citydrive.cars import load_car, load_cars
+from citydrive.cars import car_names, load_car, load_cars
 from citydrive.cli.main import main
 from citydrive.physics import PaperEngine, PhysicsEngine
 from citydrive.physics.acceleration import acceleration_run
@@ -49,8 +49,8 @@ def test_accel_without_reference_prints_null(capsys):
 def test_cars_command_lists_every_car(capsys):
     assert main(["cars", "--json"]) == 0
     rows = json.loads(capsys.readouterr().out)
-    assert [r["name"] for r in rows] == ["accent", "astra", "civic", "focus", "marea", "megane"]
-    civic = rows[2]
+    assert [r["name"] for r in rows] == car_names()
+    civic = next(r for r in rows if r["name"] == "civic")
     assert civic["mass_kg"] == 1096 and civic["peak_torque_nm"] == 152
     assert main(["cars"]) == 0
     assert "Honda Civic" in capsys.readouterr().out

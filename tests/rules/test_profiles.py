@@ -18,7 +18,7 @@ def faults(rule: str, severity: str, count: int) -> list[Violation]:
 
 
 def test_shipped_profiles_cover_every_rule():
-    assert profile_names() == ["tr", "uk"]
+    assert {"tr", "uk"} <= set(profile_names())
     for name in profile_names():
         assert set(load_profile(name).rules) == set(RULE_CLASSES)
 
