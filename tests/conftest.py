@@ -11,6 +11,9 @@ import pytest
 SUMO_HINTS = (
     "citydrive.city",
     "run_lesson",
+    "LessonSession(",
+    "run_with(",
+    "citydrive.cli.interactive",
     "citydrive.cli.main import main",
     "build_network",
     "bare_run",

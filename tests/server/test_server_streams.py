@@ -27,6 +27,11 @@ from citydrive.server.schema import validate
 from citydrive.server.session import GREETING_WAIT
 from citydrive.server.stream import RemoteFeed, StreamClient, tick_report
 
+PACED = 20.0
+"""Real-time factor of the lessons whose every tick a client must get: 200 ticks a second,
+which a loaded machine still reads without dropping (unpaced, a lesson outruns its clients
+and the server rightly drops their oldest lines)."""
+
 
 def _tolerance(decimals: int, log_rounding: float) -> float:
     """Half the line's last digit, plus the log's own rounding."""
@@ -43,7 +48,7 @@ def test_paper_lines_match_the_lesson_log_tick_for_tick(tmp_path):
         lambda: streaming_clients(server, "paper") == 3, GREETING_WAIT + 3.0, "paper clients"
     )
     recorder = Recorder()
-    outcome, log = run_with(short_lesson(30.0), tmp_path, server, control, recorder)
+    outcome, log = run_with(short_lesson(30.0), tmp_path, server, control, recorder, PACED)
     for client in (named, silent, json_hello):
         client.closed.wait(5.0)
     assert outcome.timed_out and len(log.ticks) == 300
@@ -78,7 +83,7 @@ def test_json_lines_validate_and_carry_the_whole_tick(tmp_path):
     assert first_hello["lesson"] is None and first_hello["format"] == "json"
     spec = busy_lesson()
     recorder = Recorder()
-    outcome, log = run_with(spec, tmp_path, server, control, recorder)
+    outcome, log = run_with(spec, tmp_path, server, control, recorder, PACED)
     client.closed.wait(5.0)
     messages = client.json_lines()
     for message in messages:
@@ -120,7 +125,7 @@ def test_stream_client_decodes_a_live_stream_into_tick_reports(tmp_path):
     client.send_message("Mirror, signal, manoeuvre")
     spec = busy_lesson()
     recorder = Recorder()
-    run_with(spec, tmp_path, server, control, recorder)
+    run_with(spec, tmp_path, server, control, recorder, PACED)
     reader.join(5.0)
     wait_until(lambda: feed.ended, 5.0, "the feed to end")
     assert client.end is not None and client.end["dropped"] == 0
