@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
@@ -29,6 +28,7 @@ from citydrive.physics.types import TURN_SIDES, Controls, VehicleState
 from citydrive.units import from_kmh, wrap_angle
 from citydrive.world.drive_graph import TURNAROUNDS
 from citydrive.world.route_path import RoutePath, RouteProgress
+from citydrive.world.snapshot import WorldSnapshot
 
 TIME_GAP = 2.0
 """Gap kept to the vehicle ahead [s]."""
@@ -114,7 +114,9 @@ class Autopilot:
         self.passing = PassingPlan(car.length)
         """Passing a broken-down car on a road with one lane each way."""
 
-    def next_controls(self, t: float, state: VehicleState, snapshot: Any) -> Controls:
+    def next_controls(
+        self, t: float, state: VehicleState, snapshot: WorldSnapshot | None
+    ) -> Controls:
         """Steer, pedals, gear and indicator for the tick starting at `t` [s]."""
         memory = self.memory
         progress = self.progress
@@ -170,7 +172,7 @@ class Autopilot:
             indicator=indicator,
         )
 
-    def _give_up_offset(self, state: VehicleState, snapshot: Any, place: str) -> None:
+    def _give_up_offset(self, state: VehicleState, snapshot: WorldSnapshot, place: str) -> None:
         """Drop the sideways knobs for the rest of the visit to `place` once the car needs
         the room to come back before the place ends, and `wrong_way` also when a vehicle on
         the other side of the road comes close (see `OFFSET_KNOBS`)."""
@@ -208,7 +210,7 @@ class Autopilot:
             self._place_ends = ends
         return float(self._place_ends[self.progress.index]) - self.progress.front_along
 
-    def _move_offset(self, snapshot: Any, dt: float) -> None:
+    def _move_offset(self, snapshot: WorldSnapshot | None, dt: float) -> None:
         """Move the followed line sideways for a pass and the wrong_way, off_road and drift
         knobs."""
         width = snapshot.lane_width if snapshot is not None and snapshot.lane_width else 3.2
@@ -232,7 +234,9 @@ class Autopilot:
         angle = math.atan(2.0 * self.car.wheelbase * math.sin(alpha) / distance)
         return max(-1.0, min(1.0, angle / self.car.max_road_wheel_angle))
 
-    def _target_speed(self, t: float, state: VehicleState, snapshot: Any, along: float) -> float:
+    def _target_speed(
+        self, t: float, state: VehicleState, snapshot: WorldSnapshot | None, along: float
+    ) -> float:
         v = max(state.speed, 0.0)
         path = self.path
         first = self.progress.index
@@ -265,7 +269,9 @@ class Autopilot:
             target = min(target, self._lane_change_speed(snapshot, along))
         return target
 
-    def _passing_room(self, snapshot: Any, edge: str, along: float) -> tuple[bool, float]:
+    def _passing_room(
+        self, snapshot: WorldSnapshot | None, edge: str, along: float
+    ) -> tuple[bool, float]:
         """Whether a pass may start here (not with the ignore_leader knob), and the room for
         it: to the next stop line or the route's end [m]."""
         if snapshot is None or "ignore_leader" in self._active:
@@ -275,19 +281,19 @@ class Autopilot:
         room = self.path.length - along
         return on_passable, room if stop is None else min(room, stop.distance)
 
-    def _passing_leader(self, snapshot: Any) -> bool:
+    def _passing_leader(self, snapshot: WorldSnapshot | None) -> bool:
         """True while passing with the obstruction as the leader."""
         leader = snapshot.leader if snapshot is not None else None
         return leader is not None and leader.vehicle_id == self.passing.vehicle
 
-    def _moving_over(self, snapshot: Any) -> bool:
+    def _moving_over(self, snapshot: WorldSnapshot) -> bool:
         """While passing, once slowed down near the obstruction (or beside it)."""
         if not self.passing.active:
             return False
         gap = self.passing.gap(snapshot, self.car.length)
         return gap is None or gap <= passing.SLOW_BY
 
-    def _passing_speed(self, snapshot: Any) -> float:
+    def _passing_speed(self, snapshot: WorldSnapshot) -> float:
         """While passing: down to the passing speed by the obstruction, and slower still
         while moving out from close behind it [m/s]; no limit otherwise."""
         if not self.passing.active:
@@ -301,7 +307,7 @@ class Autopilot:
         room = max(gap - passing.SLOW_BY, 0.0)
         return math.sqrt(passing.SPEED**2 + 2 * COMFORT_DECELERATION * room)
 
-    def _passing_indicator(self, snapshot: Any, indicator: str) -> str:
+    def _passing_indicator(self, snapshot: WorldSnapshot | None, indicator: str) -> str:
         """Left while moving out for a pass, right while moving back in."""
         if "no_indicator" in self._active:
             return indicator
@@ -330,7 +336,7 @@ class Autopilot:
                 break
         return min(upcoming)[1] if upcoming else "off"
 
-    def _lane_is_free(self, snapshot: Any, side: str) -> bool:
+    def _lane_is_free(self, snapshot: WorldSnapshot, side: str) -> bool:
         """No vehicle beside the car in the lane on `side` it wants to move into."""
         ego = snapshot.ego
         cos_h, sin_h = math.cos(ego.heading), math.sin(ego.heading)
@@ -347,7 +353,7 @@ class Autopilot:
                 return False
         return True
 
-    def _lane_change_speed(self, snapshot: Any, along: float) -> float:
+    def _lane_change_speed(self, snapshot: WorldSnapshot, along: float) -> float:
         for change in self.path.lane_changes:
             to_start = change.start - along
             if -2.0 < to_start < 40.0 and not self._lane_is_free(snapshot, change.side):
@@ -355,7 +361,7 @@ class Autopilot:
         return math.inf
 
 
-def _oncoming_meeting(snapshot: Any) -> float:
+def _oncoming_meeting(snapshot: WorldSnapshot | None) -> float:
     """How soon the nearest vehicle coming the other way in front of the car, less than a
     lane width to either side of it, would meet it [s] (inf if none)."""
     if snapshot is None:

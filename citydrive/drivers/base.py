@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
-from typing import Any, Protocol
+from typing import Protocol
 
 from citydrive.physics.types import Controls, VehicleState
+from citydrive.world.snapshot import WorldSnapshot
 
 
 class ControlSource(Protocol):
@@ -12,7 +13,9 @@ class ControlSource(Protocol):
 
     name: str
 
-    def next_controls(self, t: float, state: VehicleState, snapshot: Any) -> Controls:
+    def next_controls(
+        self, t: float, state: VehicleState, snapshot: WorldSnapshot | None
+    ) -> Controls:
         """The controls for the tick starting at `t` [s], seeing the car's `state` and the
         world's last `WorldSnapshot` (None before the first tick)."""
         ...

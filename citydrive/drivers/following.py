@@ -9,6 +9,7 @@ from typing import Any
 from citydrive.drivers.junction_driving import COMFORT_DECELERATION, PREVIEW_TIME
 from citydrive.physics.types import VehicleState
 from citydrive.units import wrap_angle
+from citydrive.world.snapshot import WorldSnapshot
 
 EMERGENCY_DECELERATION = 3.0
 """Closing on the vehicle ahead so fast that matching its speed needs more than this calls
@@ -20,7 +21,7 @@ LEADER_MAX_HEADING = math.radians(60.0)
 crossing its path (a junction foe), not ahead of it in its lane [rad]."""
 
 
-def path_leader(snapshot: Any) -> Any:
+def path_leader(snapshot: WorldSnapshot) -> Any:
     """The snapshot's leader if it drives along the car's way; None for a vehicle crossing
     it (SUMO names junction foes as leaders; gap acceptance deals with those)."""
     leader = snapshot.leader

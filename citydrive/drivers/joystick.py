@@ -37,6 +37,7 @@ from citydrive.drivers.device_profile import (
 )
 from citydrive.drivers.profile_files import known_profiles, match_profile
 from citydrive.physics.types import Controls, VehicleState
+from citydrive.world.snapshot import WorldSnapshot
 
 WHEEL_PARTY = "wheel"
 """Who holds the lesson while the wheel is unplugged (`LessonControl.pause`)."""
@@ -201,7 +202,9 @@ class JoystickSource:
             elif event.type == pygame.JOYHATMOTION:
                 self._hat_moved(event.hat, event.value)
 
-    def next_controls(self, t: float, state: VehicleState, snapshot: Any) -> Controls:
+    def next_controls(
+        self, t: float, state: VehicleState, snapshot: WorldSnapshot | None
+    ) -> Controls:
         """The device's controls now (at rest while no device drives)."""
         device = self.device
         if device is None or device.profile is None:

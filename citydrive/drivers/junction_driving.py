@@ -28,6 +28,7 @@ from citydrive.units import from_kmh
 from citydrive.world import link_states, turnaround
 from citydrive.world.drive_graph import TURNAROUNDS
 from citydrive.world.route_path import RoutePath, RouteProgress
+from citydrive.world.snapshot import WorldSnapshot
 
 COMFORT_DECELERATION = 2.0
 """Planned braking [m/s^2]."""
@@ -86,7 +87,7 @@ class JunctionDriving:
         self.amber_stop: set[int] = set()
         """Turns whose amber the car has decided to stop for."""
 
-    def speed(self, t: float, v: float, snapshot: Any, active: set[str]) -> float:
+    def speed(self, t: float, v: float, snapshot: WorldSnapshot, active: set[str]) -> float:
         """The speed the junctions ahead allow: every stop line along the path within the
         stopping distance (and at least `JUNCTION_HORIZON`), each by its link's state now
         (a signal's colour from the snapshot, any other link's fixed state) [m/s]."""
@@ -116,7 +117,7 @@ class JunctionDriving:
         self,
         t: float,
         v: float,
-        snapshot: Any,
+        snapshot: WorldSnapshot,
         active: set[str],
         index: int,
         to_line: float,
@@ -190,7 +191,7 @@ class JunctionDriving:
 
     def clear_to_go(
         self,
-        snapshot: Any,
+        snapshot: WorldSnapshot,
         index: int,
         to_line: float,
         standing_reach: float = STANDING_REACH,
@@ -221,7 +222,7 @@ class JunctionDriving:
         return self._foes_clear(snapshot, index, to_line, speed, standing_reach, top)
 
     def _junction_clear(
-        self, snapshot: Any, index: int, to_line: float, standing_reach: float
+        self, snapshot: WorldSnapshot, index: int, to_line: float, standing_reach: float
     ) -> bool:
         """For a U-turn, which sweeps across the whole junction at walking speed: no vehicle
         in the junction, and none heading for it that would get there before the car is
@@ -267,7 +268,7 @@ class JunctionDriving:
 
     def _foes_clear(
         self,
-        snapshot: Any,
+        snapshot: WorldSnapshot,
         index: int,
         to_line: float,
         speed: float,
@@ -302,7 +303,7 @@ class JunctionDriving:
         return True
 
 
-def link_state(turn: Any, snapshot: Any) -> str | None:
+def link_state(turn: Any, snapshot: WorldSnapshot) -> str | None:
     """A turn's link state now: its signal's colour where it has one (None while the signal
     is out of sight), else the link's fixed state from the net."""
     link = turn.link

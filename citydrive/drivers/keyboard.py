@@ -17,6 +17,7 @@ import pygame
 
 from citydrive.drivers.device_controls import GearSelector, IndicatorStalk, apply_action
 from citydrive.physics.types import Controls, VehicleState
+from citydrive.world.snapshot import WorldSnapshot
 
 STEER_RATE = 1.2
 """Steer moves toward a held lock this fast [1/s] (full lock in 0.8 s)."""
@@ -123,7 +124,9 @@ class KeyboardSource:
     def _holding(self, control: str) -> bool:
         return any(key in self.held for key in KEYS[control])
 
-    def next_controls(self, t: float, state: VehicleState, snapshot: Any) -> Controls:
+    def next_controls(
+        self, t: float, state: VehicleState, snapshot: WorldSnapshot | None
+    ) -> Controls:
         """The ramps advanced to `t` [s] from the keys held."""
         dt = 0.0 if self._last_t is None else min(max(t - self._last_t, 0.0), MAX_STEP)
         self._last_t = t

@@ -9,6 +9,7 @@ import math
 from typing import Any
 
 from citydrive.units import from_kmh
+from citydrive.world.snapshot import WorldSnapshot
 
 LOOKAHEAD = 40.0
 """An obstruction this close ahead (gap to it) is passed [m]."""
@@ -43,7 +44,9 @@ class PassingPlan:
         """True while passing."""
         return self.vehicle is not None
 
-    def update(self, snapshot: Any, along: float, passable: bool, room: float) -> None:
+    def update(
+        self, snapshot: WorldSnapshot | None, along: float, passable: bool, room: float
+    ) -> None:
         """Start a pass when an obstruction is close ahead on a `passable` road, the other
         side is clear and `room` [m] (to the next stop line or the route's end) allows it;
         end it once the car is `BACK_BEYOND` past the obstruction."""
@@ -64,7 +67,7 @@ class PassingPlan:
             self.vehicle = vehicle.id
             self.until = along + reach
 
-    def gap(self, snapshot: Any, car_length: float) -> float | None:
+    def gap(self, snapshot: WorldSnapshot, car_length: float) -> float | None:
         """From the car's front to the obstruction's rear along the car's heading [m]
         (negative once beside it); None when not passing or it is out of sight."""
         vehicle = next((v for v in snapshot.nearby if v.id == self.vehicle), None)
@@ -77,7 +80,7 @@ class PassingPlan:
         return ahead - 0.5 * (vehicle.length + car_length)
 
 
-def obstruction_ahead(snapshot: Any) -> tuple[Any, float] | None:
+def obstruction_ahead(snapshot: WorldSnapshot) -> tuple[Any, float] | None:
     """The broken-down vehicle leading the car within `LOOKAHEAD`, and the gap to it [m]."""
     leader = snapshot.leader
     if leader is None or leader.gap > LOOKAHEAD:
@@ -88,7 +91,7 @@ def obstruction_ahead(snapshot: Any) -> tuple[Any, float] | None:
     return vehicle, leader.gap
 
 
-def oncoming_clear(snapshot: Any, reach: float) -> bool:
+def oncoming_clear(snapshot: WorldSnapshot, reach: float) -> bool:
     """Nothing coming the other way within `ONCOMING_CLEAR_TIME`, and nothing standing on the
     other side within `reach` [m] ahead (the stretch the pass takes)."""
     ego = snapshot.ego

@@ -13,6 +13,7 @@ from typing import Any
 import yaml
 
 from citydrive.physics.types import INDICATORS, Controls, VehicleState
+from citydrive.world.snapshot import WorldSnapshot
 
 ENTRY_KEYS = ("t", "steer", "throttle", "brake", "clutch", "gear", "indicator")
 
@@ -44,7 +45,9 @@ class ScriptSource:
             raise ScriptFileError(f"{path}: expected valid YAML ({error})") from error
         return cls(entries, str(path))
 
-    def next_controls(self, t: float, state: VehicleState, snapshot: Any) -> Controls:
+    def next_controls(
+        self, t: float, state: VehicleState, snapshot: WorldSnapshot | None
+    ) -> Controls:
         """The entry in force at `t` [s]."""
         request = None
         while self._next < len(self._entries) and self._entries[self._next]["t"] <= t + 1e-9:

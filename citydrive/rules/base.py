@@ -14,6 +14,7 @@ from citydrive.physics.types import Controls
 from citydrive.rules.places import PlaceNames
 from citydrive.rules.thresholds import SECONDS, Threshold
 from citydrive.rules.violation import SEVERITIES, Violation
+from citydrive.world.snapshot import WorldSnapshot
 
 
 @dataclass(frozen=True)
@@ -61,15 +62,15 @@ class Rule:
                 raise ValueError(f"rule '{self.rule_id}': no threshold named '{name}'")
             setattr(self, name, value)
 
-    def check(self, snapshot: Any, controls: Controls) -> list[RuleEvent]:
+    def check(self, snapshot: WorldSnapshot, controls: Controls) -> list[RuleEvent]:
         """Look at one tick; return the events it decides."""
         raise NotImplementedError
 
-    def finish(self, snapshot: Any) -> list[RuleEvent]:
+    def finish(self, snapshot: WorldSnapshot | None) -> list[RuleEvent]:
         """Close whatever is still open at the end of the lesson."""
         return []
 
-    def violation(self, snapshot: Any, **fields: Any) -> Violation:
+    def violation(self, snapshot: WorldSnapshot, **fields: Any) -> Violation:
         """A `Violation` of this rule at the ego's place in `snapshot`."""
         values = {
             "rule": self.rule_id,
@@ -129,11 +130,11 @@ class WindowRule(Rule):
         """The snapshot where the end condition began to hold."""
         self._cool_until = -1.0
 
-    def measure(self, snapshot: Any, controls: Controls) -> tuple[bool, bool, float]:
+    def measure(self, snapshot: WorldSnapshot, controls: Controls) -> tuple[bool, bool, float]:
         """(fault now, clearly over now, value now) for this tick."""
         raise NotImplementedError
 
-    def threshold_value(self, snapshot: Any) -> float:
+    def threshold_value(self, snapshot: WorldSnapshot) -> float:
         """The allowed value the measure is compared with."""
         raise NotImplementedError
 
@@ -141,7 +142,7 @@ class WindowRule(Rule):
         """(severity, message) of a closed window."""
         raise NotImplementedError
 
-    def check(self, snapshot: Any, controls: Controls) -> list[RuleEvent]:
+    def check(self, snapshot: WorldSnapshot, controls: Controls) -> list[RuleEvent]:
         fault, over, value = self.measure(snapshot, controls)
         t = snapshot.t
         if self._window is None:
@@ -179,12 +180,12 @@ class WindowRule(Rule):
             return [RuleEvent(now, final=False, escalated=True)]
         return []
 
-    def finish(self, snapshot: Any) -> list[RuleEvent]:
+    def finish(self, snapshot: WorldSnapshot | None) -> list[RuleEvent]:
         if self._window is None:
             return []
         return [self._end(self._clear_since or snapshot, snapshot.t)]
 
-    def _track(self, value: float, snapshot: Any) -> None:
+    def _track(self, value: float, snapshot: WorldSnapshot) -> None:
         window = self._window
         if value > window.worst:
             window.worst, window.worst_t = value, snapshot.t
@@ -192,7 +193,7 @@ class WindowRule(Rule):
         window.ticks += 1
         self.track(window, snapshot)
 
-    def track(self, window: _Window, snapshot: Any) -> None:
+    def track(self, window: _Window, snapshot: WorldSnapshot) -> None:
         """Hook to gather more context while a window is open."""
 
     def _end(self, end: Any, now: float) -> RuleEvent:

@@ -5,7 +5,6 @@ moment an open fault becomes more severe), and gives advice with a cool-down."""
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 from citydrive.physics.types import Controls
 from citydrive.rules.base import LessonFacts, Rule
@@ -13,6 +12,7 @@ from citydrive.rules.profile import Profile
 from citydrive.rules.registry import RULE_CLASSES
 from citydrive.rules.violation import Violation
 from citydrive.world import link_states
+from citydrive.world.snapshot import WorldSnapshot
 
 MOVED_OFF = 0.5
 """The car has moved off once it went this fast [m/s], or once its engine stalled (which
@@ -56,7 +56,7 @@ class RuleBook:
         """Faults open and shown: (rule, start [s]); a fault decided without having been
         shown open is shown when it is decided."""
 
-    def check(self, snapshot: Any, controls: Controls) -> list[Warning]:
+    def check(self, snapshot: WorldSnapshot, controls: Controls) -> list[Warning]:
         """Run every rule on one tick; returns the warnings to show now."""
         warnings = []
         ego = snapshot.ego
@@ -88,7 +88,7 @@ class RuleBook:
         warnings += self._advice(snapshot)
         return warnings
 
-    def finish(self, snapshot: Any) -> list[Violation]:
+    def finish(self, snapshot: WorldSnapshot | None) -> list[Violation]:
         """Close open windows at the end of the lesson; returns all violations by start."""
         if snapshot is not None and self._moved_off_at is not None:
             for rule in self.rules:
@@ -103,7 +103,7 @@ class RuleBook:
         self._warned_at[rule] = t
         return [Warning(t, rule, "advice", message)]
 
-    def _advice(self, snapshot: Any) -> list[Warning]:
+    def _advice(self, snapshot: WorldSnapshot) -> list[Warning]:
         stop = snapshot.next_stop
         speed = snapshot.ego.speed
         if stop is None or not stop.tls_id or stop.link_state not in link_states.RED or speed < 3.0:

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 from typing import Any
 
+from citydrive.physics.types import Controls
 from citydrive.rules.base import Rule, RuleEvent
 from citydrive.rules.thresholds import KM_PER_HOUR, SECONDS, Threshold
+from citydrive.world.snapshot import WorldSnapshot
 
 
 class CollisionRule(Rule):
@@ -38,7 +40,7 @@ class CollisionRule(Rule):
         self._last_contact: dict[str, float] = {}
         """Other vehicle -> lesson time of the last tick in contact with it [s]."""
 
-    def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
+    def check(self, snapshot: WorldSnapshot, controls: Controls) -> list[RuleEvent]:
         events = []
         ego = snapshot.ego
         for other in snapshot.collisions:

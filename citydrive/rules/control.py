@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from citydrive.physics.types import Controls
 from citydrive.rules.base import Rule, RuleEvent, WindowRule, _Window
 from citydrive.rules.thresholds import (
     DEGREES,
@@ -16,6 +17,7 @@ from citydrive.rules.thresholds import (
     Threshold,
 )
 from citydrive.units import to_kmh, wrap_angle
+from citydrive.world.snapshot import WorldSnapshot
 
 
 class HarshBrakingRule(Rule):
@@ -54,7 +56,7 @@ class HarshBrakingRule(Rule):
             return self.LIMIT_SLOW
         return self.LIMIT_FAST if speed > self.FAST_ABOVE else self.LIMIT
 
-    def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
+    def check(self, snapshot: WorldSnapshot, controls: Controls) -> list[RuleEvent]:
         ego = snapshot.ego
         deceleration = -ego.acceleration if ego.speed >= 0 else ego.acceleration
         if deceleration < self.RELEASED:
@@ -86,7 +88,7 @@ class StallRule(Rule):
         super().__init__(*args, **kwargs)
         self._running = True
 
-    def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
+    def check(self, snapshot: WorldSnapshot, controls: Controls) -> list[RuleEvent]:
         was_running, self._running = self._running, snapshot.ego.engine_running
         if self._running or not was_running:
             return []
@@ -167,7 +169,7 @@ class HesitationRule(WindowRule):
         """The last route edge, once the car stopped on it."""
         self._allowed: float | None = None
 
-    def allowed_speed(self, snapshot: Any) -> float | None:
+    def allowed_speed(self, snapshot: WorldSnapshot) -> float | None:
         """The speed the road allows [m/s]: the limit, or less in a tight curve ahead."""
         limit = snapshot.speed_limit
         curvature = getattr(snapshot, "curvature_ahead", None)
@@ -175,7 +177,7 @@ class HesitationRule(WindowRule):
             limit = min(limit, math.sqrt(self.LATERAL_ACCELERATION / curvature))
         return limit
 
-    def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
+    def measure(self, snapshot: WorldSnapshot, controls: Controls) -> tuple[bool, bool, float]:
         speed = abs(snapshot.ego.speed)
         self._moved_off = self._moved_off or speed > self.MOVED_OFF
         if getattr(snapshot, "at_route_end", False) and speed < self.MOVED_OFF:
@@ -190,7 +192,7 @@ class HesitationRule(WindowRule):
         share = speed / allowed
         return share < self.SPEED_SHARE, share >= self.SPEED_SHARE, self.SPEED_SHARE - share
 
-    def _resting(self, snapshot: Any, allowed: float) -> bool:
+    def _resting(self, snapshot: WorldSnapshot, allowed: float) -> bool:
         """True where the rule does not judge (see the class)."""
         stop, leader = snapshot.next_stop, snapshot.leader
         return (
@@ -204,7 +206,7 @@ class HesitationRule(WindowRule):
             or (leader is not None and leader.gap < self.LEADER_HEADWAY * allowed)
         )
 
-    def _traffic_speed(self, snapshot: Any) -> float | None:
+    def _traffic_speed(self, snapshot: WorldSnapshot) -> float | None:
         """Mean speed of the vehicles ahead going the car's way [m/s], None if none."""
         ego = snapshot.ego
         c, s = math.cos(ego.heading), math.sin(ego.heading)
@@ -221,10 +223,10 @@ class HesitationRule(WindowRule):
                 speeds.append(v.speed)
         return sum(speeds) / len(speeds) if speeds else None
 
-    def threshold_value(self, snapshot: Any) -> float:
+    def threshold_value(self, snapshot: WorldSnapshot) -> float:
         return self.SPEED_SHARE
 
-    def track(self, window: _Window, snapshot: Any) -> None:
+    def track(self, window: _Window, snapshot: WorldSnapshot) -> None:
         window.context["unit"] = "share of the allowed speed missing"
         if self._allowed is not None:
             window.context.setdefault("allowed_kmh", round(to_kmh(self._allowed), 1))
@@ -252,7 +254,7 @@ class RouteRule(Rule):
         self._reported = False
         self._route = set(self.facts.route_edges)
 
-    def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
+    def check(self, snapshot: WorldSnapshot, controls: Controls) -> list[RuleEvent]:
         edge = snapshot.edge_id
         if not self._route or edge is None or snapshot.in_junction or edge in self._route:
             self._off_since = None
@@ -262,7 +264,7 @@ class RouteRule(Rule):
             return []
         return [self._report(edge)]
 
-    def finish(self, snapshot: Any) -> list[RuleEvent]:
+    def finish(self, snapshot: WorldSnapshot | None) -> list[RuleEvent]:
         """A lesson that ends with the car off its route (it left the route too far) gets
         the advice even before `GRACE` is over."""
         if self._off_since is None or self._reported:

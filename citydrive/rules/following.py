@@ -4,8 +4,10 @@ from __future__ import annotations
 
 from typing import Any
 
+from citydrive.physics.types import Controls
 from citydrive.rules.base import WindowRule, _Window
 from citydrive.rules.thresholds import KM_PER_HOUR, SECONDS, Threshold
+from citydrive.world.snapshot import WorldSnapshot
 
 
 class FollowingDistanceRule(WindowRule):
@@ -25,7 +27,7 @@ class FollowingDistanceRule(WindowRule):
         *WindowRule.tunables,
     )
 
-    def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
+    def measure(self, snapshot: WorldSnapshot, controls: Controls) -> tuple[bool, bool, float]:
         speed = snapshot.ego.speed
         leader = snapshot.leader
         if leader is None or speed < self.MIN_SPEED:
@@ -34,10 +36,10 @@ class FollowingDistanceRule(WindowRule):
         shortfall = self.MIN_HEADWAY - headway
         return headway < self.MIN_HEADWAY, headway >= self.MIN_HEADWAY, shortfall
 
-    def threshold_value(self, snapshot: Any) -> float:
+    def threshold_value(self, snapshot: WorldSnapshot) -> float:
         return self.MIN_HEADWAY
 
-    def track(self, window: _Window, snapshot: Any) -> None:
+    def track(self, window: _Window, snapshot: WorldSnapshot) -> None:
         window.context["unit"] = "s of headway missing"
         if snapshot.leader is not None:
             window.context.setdefault("other_vehicle", snapshot.leader.vehicle_id)

@@ -5,9 +5,11 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from citydrive.physics.types import Controls
 from citydrive.rules.base import Rule, RuleEvent
 from citydrive.rules.thresholds import KM_PER_HOUR, METRES, METRES_PER_S2, SECONDS, Threshold
 from citydrive.world import link_states
+from citydrive.world.snapshot import WorldSnapshot
 
 
 class StopSignRule(Rule):
@@ -30,7 +32,7 @@ class StopSignRule(Rule):
         self._junction: str | None = None
         self._slowest = math.inf
 
-    def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
+    def check(self, snapshot: WorldSnapshot, controls: Controls) -> list[RuleEvent]:
         stop = snapshot.next_stop
         if (
             stop is not None
@@ -107,7 +109,7 @@ class YieldRule(Rule):
         self._speeds: dict[str, float] = {}
         self._previous_t = 0.0
 
-    def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
+    def check(self, snapshot: WorldSnapshot, controls: Controls) -> list[RuleEvent]:
         dt = snapshot.t - self._previous_t
         self._previous_t = snapshot.t
         speeds = {v.id: v.speed for v in snapshot.nearby}
@@ -183,7 +185,7 @@ class JunctionStopRule(Rule):
         self._since: Any = None
         self._reported: str | None = None
 
-    def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
+    def check(self, snapshot: WorldSnapshot, controls: Controls) -> list[RuleEvent]:
         if not snapshot.in_junction:
             self._since, self._reported = None, None
             return []

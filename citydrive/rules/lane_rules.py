@@ -5,8 +5,10 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from citydrive.physics.types import Controls
 from citydrive.rules.base import WindowRule, _Window
 from citydrive.rules.thresholds import DEGREES, KM_PER_HOUR, METRES, SECONDS, Threshold
+from citydrive.world.snapshot import WorldSnapshot
 
 
 class WrongWayRule(WindowRule):
@@ -51,7 +53,7 @@ class WrongWayRule(WindowRule):
         *WindowRule.tunables,
     )
 
-    def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
+    def measure(self, snapshot: WorldSnapshot, controls: Controls) -> tuple[bool, bool, float]:
         if snapshot.lane_id is None or snapshot.in_junction or snapshot.heading_error is None:
             return False, True, 0.0
         if self._passing(snapshot):
@@ -62,10 +64,10 @@ class WrongWayRule(WindowRule):
         against = error > self.HEADING_AGAINST and snapshot.ego.speed > self.MIN_SPEED
         return against and along < -self.MIN_SPEED, not against, error
 
-    def threshold_value(self, snapshot: Any) -> float:
+    def threshold_value(self, snapshot: WorldSnapshot) -> float:
         return self.HEADING_AGAINST
 
-    def _passing(self, snapshot: Any) -> bool:
+    def _passing(self, snapshot: WorldSnapshot) -> bool:
         if snapshot.edge_id not in self.facts.passable_roads:
             return False
         ego = snapshot.ego
@@ -88,7 +90,7 @@ class WrongWayRule(WindowRule):
                 return True
         return False
 
-    def track(self, window: _Window, snapshot: Any) -> None:
+    def track(self, window: _Window, snapshot: WorldSnapshot) -> None:
         window.context["unit"] = "rad"
 
     def describe(self, window: _Window, end: Any) -> tuple[str, str]:
@@ -117,16 +119,16 @@ class OffRoadRule(WindowRule):
         *WindowRule.tunables,
     )
 
-    def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
+    def measure(self, snapshot: WorldSnapshot, controls: Controls) -> tuple[bool, bool, float]:
         beyond = getattr(snapshot, "off_road_distance", None)
         if beyond is None:
             return False, True, 0.0  # not measured: nothing to judge
         return beyond > self.MARGIN, beyond <= self.BACK_ON, beyond
 
-    def threshold_value(self, snapshot: Any) -> float:
+    def threshold_value(self, snapshot: WorldSnapshot) -> float:
         return self.MARGIN
 
-    def track(self, window: _Window, snapshot: Any) -> None:
+    def track(self, window: _Window, snapshot: WorldSnapshot) -> None:
         window.context["unit"] = "m beyond the edge of the road"
 
     def describe(self, window: _Window, end: Any) -> tuple[str, str]:
@@ -182,7 +184,7 @@ class LaneKeepingRule(WindowRule):
         self._grace_until = -1.0
         self._last_lane: str | None = None
 
-    def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
+    def measure(self, snapshot: WorldSnapshot, controls: Controls) -> tuple[bool, bool, float]:
         lane = snapshot.lane_id
         if controls.indicator in ("left", "right"):
             self._grace_until = snapshot.t + self.LANE_CHANGE_GRACE
@@ -210,10 +212,10 @@ class LaneKeepingRule(WindowRule):
         fault = offset > self.MAX_OFFSET or self.MAX_HEADING_ERROR < heading < math.radians(120)
         return fault, offset <= self.MAX_OFFSET / 2, offset
 
-    def threshold_value(self, snapshot: Any) -> float:
+    def threshold_value(self, snapshot: WorldSnapshot) -> float:
         return self.MAX_OFFSET
 
-    def track(self, window: _Window, snapshot: Any) -> None:
+    def track(self, window: _Window, snapshot: WorldSnapshot) -> None:
         window.context["unit"] = "m from the lane centre"
 
     def describe(self, window: _Window, end: Any) -> tuple[str, str]:

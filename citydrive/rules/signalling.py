@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from citydrive.physics.types import TURN_SIDES
+from citydrive.physics.types import TURN_SIDES, Controls
 from citydrive.rules.base import Rule, RuleEvent
 from citydrive.rules.thresholds import KM_PER_HOUR, METRES, SECONDS, Threshold
+from citydrive.world.snapshot import WorldSnapshot
 
 
 class IndicatorRule(Rule):
@@ -80,7 +81,7 @@ class IndicatorRule(Rule):
             or odometer - self._since[1] >= self.MIN_DISTANCE
         )
 
-    def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
+    def check(self, snapshot: WorldSnapshot, controls: Controls) -> list[RuleEvent]:
         t, ego = snapshot.t, snapshot.ego
         events: list[RuleEvent] = []
         if snapshot.junction_entry is not None:
@@ -111,7 +112,7 @@ class IndicatorRule(Rule):
             self._side, self._since = controls.indicator, (t, ego.odometer)
         return events
 
-    def _lane_change(self, snapshot: Any) -> list[RuleEvent]:
+    def _lane_change(self, snapshot: WorldSnapshot) -> list[RuleEvent]:
         """A lane change counts once the front is `LANE_CHANGE_HYSTERESIS` inside the new
         lane, judged by the indicator when it crossed the line; going back to the lane just
         left within `SWERVE_TIME` of an unsignalled change is the same swerve."""
@@ -149,7 +150,7 @@ class IndicatorRule(Rule):
             )
         ]
 
-    def _moving_off(self, snapshot: Any) -> list[RuleEvent]:
+    def _moving_off(self, snapshot: WorldSnapshot) -> list[RuleEvent]:
         speed = abs(snapshot.ego.speed)
         quiet = (
             not snapshot.in_junction
@@ -177,7 +178,7 @@ class IndicatorRule(Rule):
             )
         ]
 
-    def _pulled_over(self, snapshot: Any) -> bool:
+    def _pulled_over(self, snapshot: WorldSnapshot) -> bool:
         """Standing at the right-hand kerb: in the right-most lane (or off it), well right
         of its centre."""
         lane, offset = snapshot.lane_id, snapshot.lateral_offset
@@ -186,7 +187,9 @@ class IndicatorRule(Rule):
         index = lane.rsplit("_", 1)[-1]
         return index == "0" and offset is not None and offset <= -self.KERB_OFFSET
 
-    def _fault(self, snapshot: Any, held: float, message: str, context: dict) -> RuleEvent:
+    def _fault(
+        self, snapshot: WorldSnapshot, held: float, message: str, context: dict
+    ) -> RuleEvent:
         violation = self.violation(
             snapshot,
             measured=round(held, 2),

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 from typing import Any
 
+from citydrive.physics.types import Controls
 from citydrive.rules.base import Rule, RuleEvent
 from citydrive.rules.thresholds import METRES, METRES_PER_S2, SECONDS, TIMES, Threshold
 from citydrive.world import link_states
+from citydrive.world.snapshot import WorldSnapshot
 
 
 class RedLightRule(Rule):
@@ -30,7 +32,7 @@ class RedLightRule(Rule):
         self._armed: tuple[Any, float] | None = None
         """(snapshot of the entry on red, odometer then [m])."""
 
-    def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
+    def check(self, snapshot: WorldSnapshot, controls: Controls) -> list[RuleEvent]:
         entry = snapshot.junction_entry
         if entry is not None and entry.tls_id and entry.link_state in link_states.RED:
             self._armed = (snapshot, snapshot.ego.odometer)
@@ -70,7 +72,7 @@ class RedLightRule(Rule):
         ]
 
     @staticmethod
-    def _over_line(snapshot: Any, odometer: float) -> float | None:
+    def _over_line(snapshot: WorldSnapshot, odometer: float) -> float | None:
         """How far the front is beyond the line [m]: from the snapshot, or failing that (a
         snapshot that does not say) the distance driven since the entry inside the junction;
         None when neither tells."""
@@ -80,7 +82,7 @@ class RedLightRule(Rule):
         return over
 
     @staticmethod
-    def _still_red(snapshot: Any, entry: Any) -> bool:
+    def _still_red(snapshot: WorldSnapshot, entry: Any) -> bool:
         """True unless the signal states show the entry's link no longer red."""
         index = getattr(entry, "tls_link_index", -1)
         states = snapshot.signals.get(entry.tls_id) if snapshot.signals else None
@@ -118,7 +120,7 @@ class AmberRule(Rule):
         super().__init__(*args, **kwargs)
         self._onset: tuple[str, float, float] | None = None
 
-    def check(self, snapshot: Any, controls: Any) -> list[RuleEvent]:
+    def check(self, snapshot: WorldSnapshot, controls: Controls) -> list[RuleEvent]:
         stop = snapshot.next_stop
         if stop is not None and stop.tls_id:
             if stop.link_state in link_states.AMBER:

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 from typing import Any
 
+from citydrive.physics.types import Controls
 from citydrive.rules.base import WindowRule, _Window
 from citydrive.rules.thresholds import KM_PER_HOUR, PERCENT, Threshold
 from citydrive.units import KMH, from_kmh, to_kmh
+from citydrive.world.snapshot import WorldSnapshot
 
 
 class SpeedingRule(WindowRule):
@@ -50,7 +52,7 @@ class SpeedingRule(WindowRule):
         """The limit of the last road (not junction) the car was on [m/s]."""
         self._limit_now: float | None = None
 
-    def _limit(self, snapshot: Any) -> float | None:
+    def _limit(self, snapshot: WorldSnapshot) -> float | None:
         """The limit now [m/s]. Inside a junction the snapshot gives the higher of the
         limits of the roads the car comes from and goes into; it is never taken below the
         limit of the road the car came from (a log that has SUMO's internal-lane speed, a
@@ -66,7 +68,7 @@ class SpeedingRule(WindowRule):
         self._limit_now = limit
         return limit
 
-    def measure(self, snapshot: Any, controls: Any) -> tuple[bool, bool, float]:
+    def measure(self, snapshot: WorldSnapshot, controls: Controls) -> tuple[bool, bool, float]:
         limit = self._limit(snapshot)
         if limit is None:
             return False, True, 0.0
@@ -77,11 +79,11 @@ class SpeedingRule(WindowRule):
         """The excess over `limit` [m/s] that is tolerated [m/s]."""
         return max(self.TOLERANCE_ABSOLUTE, self.TOLERANCE_RELATIVE * limit)
 
-    def threshold_value(self, snapshot: Any) -> float:
+    def threshold_value(self, snapshot: WorldSnapshot) -> float:
         """The excess over the limit that is tolerated [m/s], in the unit of `measured`."""
         return self.tolerance(self._limit_now or 0.0)
 
-    def track(self, window: _Window, snapshot: Any) -> None:
+    def track(self, window: _Window, snapshot: WorldSnapshot) -> None:
         window.context.setdefault("limit_kmh", round(to_kmh(self._limit_now or 0.0), 1))
         window.context["unit"] = "m/s over the limit"
 
