@@ -24,8 +24,18 @@ ROOMS_BELOW = {
     "world": {"cars", "physics", "resources", "units"},
     "rules": {"physics", "world", "files", "json_schema", "resources", "units"},
     "city": {"cars", "physics", "world", "resources", "units"},
+    "drivers": {"cars", "physics", "world", "units"},
+    "viewer": {"rules", "world", "units"},
+    "lesson": {"ann", "cars", "city", "drivers", "physics", "rules", "world", "files"}
+    | {"resources", "units"},
+    "report": {"cars", "lesson", "rules", "world", "json_schema", "resources", "units"},
+    "server": {"cars", "lesson", "rules", "world", "json_schema", "resources", "units"},
 }
-"""What each lower room may import from the rest of citydrive (besides itself)."""
+"""What each room may import from the rest of citydrive (besides itself); the command line
+(`cli`) is the top floor and may import every room."""
+TOP_FLOOR = "cli"
+SHARED_MODULES = ("files", "json_schema", "resources", "units")
+"""Plain modules beside the rooms that any room may use."""
 PYGAME_ALLOWED = ("viewer/", "drivers/joystick.py", "drivers/keyboard.py")
 
 
@@ -48,6 +58,14 @@ def _room(dotted: str) -> str:
 
 
 MODULES = sorted(PACKAGE.rglob("*.py"))
+
+
+def test_every_room_has_its_imports_set():
+    inside = [p.relative_to(PACKAGE).parent for p in MODULES if p.parent != PACKAGE]
+    rooms = {_room(folder.as_posix().replace("/", ".")) for folder in inside}
+    rooms |= {p.stem for p in PACKAGE.glob("*.py") if p.stem != "__init__"}
+    unlisted = rooms - set(ROOMS_BELOW) - {TOP_FLOOR, *SHARED_MODULES}
+    assert not unlisted, f"rooms without a rule for their imports: {sorted(unlisted)}"
 
 
 @pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(PACKAGE)))
