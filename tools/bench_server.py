@@ -62,9 +62,9 @@ class BusyPacer(Pacer):
         super().restart(simulated)
         self._awake_since = time.perf_counter()
 
-    def wait_until(self, simulated: float) -> None:
+    def wait_until(self, simulated: float, between=None) -> None:
         self.busy.append(time.perf_counter() - self._awake_since)
-        super().wait_until(simulated)
+        super().wait_until(simulated, between)
         self._awake_since = time.perf_counter()
 
 

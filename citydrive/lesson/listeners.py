@@ -60,15 +60,20 @@ class TickReport:
     def to_record(self) -> dict[str, Any]:
         """The tick as plain JSON data: the snapshot and controls exactly as the rules saw
         them (`world.records`), the warnings, the violations in their `violations.json`
-        form, and the messages. `TICK_RECORD_SCHEMA` is its schema."""
-        return {
-            "t": self.t,
-            "snapshot": to_record(self.snapshot),
-            "controls": to_record(self.controls),
-            "warnings": to_record(self.warnings),
-            "violations": [v.to_dict() for v in self.violations],
-            "messages": to_record(self.messages),
-        }
+        form, and the messages. `TICK_RECORD_SCHEMA` is its schema. Made once a tick and
+        shared (the world log and the server's stream both write it): do not change it."""
+        record = self.__dict__.get("_record")
+        if record is None:
+            record = {
+                "t": self.t,
+                "snapshot": to_record(self.snapshot),
+                "controls": to_record(self.controls),
+                "warnings": to_record(self.warnings),
+                "violations": [v.to_dict() for v in self.violations],
+                "messages": to_record(self.messages),
+            }
+            object.__setattr__(self, "_record", record)  # a frozen dataclass's own cache
+        return record
 
     @classmethod
     def from_record(cls, record: Mapping[str, Any]) -> TickReport:

@@ -52,7 +52,7 @@ class LessonRecorder:
         """One line in the lesson log and one in the world log."""
         assert self._log is not None and self._world_log is not None, "lesson_started first"
         self._log.tick(tick_record(tick))
-        self._world_log.tick(tick.t, tick.snapshot, tick.controls)
+        self._world_log.tick(tick.to_record())
 
     def lesson_paused(self, t: float, paused_by: tuple[str, ...]) -> None:
         """Nothing is written while the lesson is paused."""

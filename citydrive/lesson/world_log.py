@@ -1,7 +1,7 @@
 """The world log: everything the rule book reads, tick by tick, so a recorded lesson can be
 re-scored (`citydrive report DIR --rescore`): `world.jsonl.gz`, one JSON line per tick with
-the `WorldSnapshot` and the `Controls` the rules saw (`world.records`), gzip-compressed and
-sync-flushed once a simulated second, so a lesson that crashes keeps everything up to then
+the `WorldSnapshot` and the `Controls` the rules saw (from the tick's record), gzip-compressed
+and sync-flushed once a simulated second, so a lesson that crashes keeps everything up to then
 and a cut-off file still reads to its last whole line. The gzip header carries no time, so
 the same lesson gives the same bytes."""
 
@@ -10,11 +10,11 @@ from __future__ import annotations
 import gzip
 import json
 import zlib
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
-from citydrive.world.records import controls_from_record, snapshot_from_record, to_record
+from citydrive.world.records import controls_from_record, snapshot_from_record
 
 WORLD_LOG = "world.jsonl.gz"
 FLUSH_EVERY_TICKS = 10
@@ -35,10 +35,11 @@ class WorldLog:
         )
         self._unflushed = 0
 
-    def tick(self, t: float, snapshot: Any, controls: Any) -> None:
-        """One tick: the snapshot the rules read at `t` [s] and the controls with it."""
+    def tick(self, record: Mapping[str, Any]) -> None:
+        """One tick from its record (`TickReport.to_record`): the time [s], the snapshot the
+        rules read and the controls with it."""
         line = json.dumps(
-            {"t": t, "snapshot": to_record(snapshot), "controls": to_record(controls)},
+            {"t": record["t"], "snapshot": record["snapshot"], "controls": record["controls"]},
             separators=(",", ":"),
         )
         self._file.write(line.encode("utf-8") + b"\n")
