@@ -118,3 +118,37 @@ def test_nguyen_widrow_linear_output_draws_uniformly():
     weights = nguyen_widrow(network, np.array([[0.0, 1.0], [0.0, 1.0]]), np.random.default_rng(0))
     _, output = network.layers(weights)
     assert np.all(np.abs(output.weights) <= 1.0) and np.all(np.abs(output.biases) <= 1.0)
+
+
+@pytest.mark.parametrize("activation", ["logsig", "linear"])
+@pytest.mark.parametrize("shape", [(2, 3, 1), (4, 5, 2), (3, 4, 3, 1)])
+def test_direct_connections_have_exact_derivatives(shape, activation):
+    rng = np.random.default_rng(3)
+    network = FeedForwardNetwork(shape, activation, direct=True)
+    assert network.parameter_count == FeedForwardNetwork(shape).parameter_count + (
+        shape[0] * shape[-1]
+    )
+    weights = rng.normal(0.0, 0.8, network.parameter_count)
+    inputs = rng.uniform(-1.0, 1.0, (6, shape[0]))
+    targets = rng.uniform(0.1, 0.9, (6, shape[-1]))
+    _, gradient = network.sse_gradient(weights, inputs, targets)
+    numeric = _central_difference(lambda w: np.array(network.sse(w, inputs, targets)), weights)
+    np.testing.assert_allclose(gradient, numeric, rtol=1e-6, atol=1e-8)
+    jacobian = network.output_jacobian(weights, inputs)
+    numeric = _central_difference(lambda w: network.outputs(w, inputs), weights)
+    np.testing.assert_allclose(jacobian, numeric, rtol=1e-6, atol=1e-9)
+
+
+def test_direct_connections_feed_the_inputs_to_the_output_layer():
+    network = FeedForwardNetwork((3, 2, 2), "linear", direct=True)
+    weights = nguyen_widrow(network, np.tile([-1.0, 1.0], (3, 1)), np.random.default_rng(0))
+    direct = network.direct_weights(weights)
+    assert direct.shape == (2, 3) and np.all(direct == 0.0)  # they start at zero
+    _, output = network.layers(weights)
+    output.weights[:] = 0.0
+    output.biases[:] = [0.5, -1.0]
+    direct[:] = [[1.0, 2.0, 3.0], [0.0, -1.0, 0.5]]  # a view: writes through
+    inputs = np.array([[0.1, 0.2, 0.3], [-1.0, 0.0, 1.0]])
+    expected = inputs @ direct.T + [0.5, -1.0]
+    np.testing.assert_allclose(network.outputs(weights, inputs), expected)
+    assert FeedForwardNetwork((3, 2, 2)).direct_weights(np.zeros(14)) is None

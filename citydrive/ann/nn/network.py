@@ -2,7 +2,9 @@
 
 The weights of all layers live in one flat vector; layer l holds its weight matrix W_l
 (neurons x inputs, row-major) followed by its biases b_l. Row i of a hidden layer's W_l and
-b_l[i] are thus the paper's Table 4 coefficients C1..C10 and C11 of hidden neuron i.
+b_l[i] are thus the paper's Table 4 coefficients C1..C10 and C11 of hidden neuron i. A net
+with direct connections (MATLAB's cascade-forward net) also feeds the inputs straight to the
+output layer; their weights D (outputs x inputs, row-major) come last in the vector.
 """
 
 from __future__ import annotations
@@ -42,10 +44,12 @@ class FeedForwardNetwork:
         layer_sizes: neurons per layer from inputs to outputs, e.g. (10, 7, 1) for the
             paper's nets; any number of hidden layers.
         output_activation: "logsig" (the paper) or "linear".
+        direct: also connect the inputs straight to the output layer (cascade-forward).
     """
 
     layer_sizes: tuple[int, ...]
     output_activation: OutputActivation = "logsig"
+    direct: bool = False
 
     def __post_init__(self) -> None:
         sizes = tuple(int(n) for n in self.layer_sizes)
@@ -70,8 +74,21 @@ class FeedForwardNetwork:
 
     @property
     def parameter_count(self) -> int:
-        """Length of the flat weight vector (weights and biases of every layer)."""
-        return sum(n_out * (n_in + 1) for n_in, n_out in self._layer_shapes())
+        """Length of the flat weight vector (weights and biases of every layer, and the
+        direct connections)."""
+        layers = sum(n_out * (n_in + 1) for n_in, n_out in self._layer_shapes())
+        return layers + self._direct_count
+
+    @property
+    def _direct_count(self) -> int:
+        return self.input_count * self.output_count if self.direct else 0
+
+    def direct_weights(self, weights: np.ndarray) -> np.ndarray | None:
+        """The direct connections D (outputs x inputs) as a view, or None without them."""
+        if not self.direct:
+            return None
+        start = self.parameter_count - self._direct_count
+        return weights[start:].reshape(self.output_count, self.input_count)
 
     def _layer_shapes(self) -> list[tuple[int, int]]:
         return list(zip(self.layer_sizes[:-1], self.layer_sizes[1:], strict=True))
@@ -87,7 +104,8 @@ class FeedForwardNetwork:
         return slices
 
     def layers(self, weights: np.ndarray) -> list[LayerView]:
-        """Each layer's weights and biases as views: writing to them changes `weights`."""
+        """Each layer's weights and biases as views: writing to them changes `weights` (the
+        direct connections: `direct_weights`)."""
         if weights.shape != (self.parameter_count,):
             raise ValueError(
                 f"weights: expected shape ({self.parameter_count},), got {weights.shape}"
@@ -103,10 +121,13 @@ class FeedForwardNetwork:
         if x.shape[1] != self.input_count:
             raise ValueError(f"inputs: expected {self.input_count} columns, got {x.shape[1]}")
         layers = self.layers(weights)
+        direct = self.direct_weights(weights)
         activations = [x]
         for index, layer in enumerate(layers):
             net_input = activations[-1] @ layer.weights.T + layer.biases
             last = index == len(layers) - 1
+            if last and direct is not None:
+                net_input = net_input + x @ direct.T
             linear = last and self.output_activation == "linear"
             activations.append(net_input if linear else logsig(net_input))
         return activations
@@ -140,6 +161,10 @@ class FeedForwardNetwork:
         slices = self.layer_slices()
         gradient = np.empty(self.parameter_count)
         delta = 2.0 * error * self._activation_slopes(y, last=True)
+        if self.direct:
+            gradient[self.parameter_count - self._direct_count :] = (
+                delta.T @ activations[0]
+            ).ravel()
         for index in range(len(layers) - 1, -1, -1):
             w_slice, b_slice = slices[index]
             gradient[w_slice] = (delta.T @ activations[index]).ravel()
@@ -158,7 +183,11 @@ class FeedForwardNetwork:
         samples = len(y)
         jacobian = np.zeros((samples, self.output_count, self.parameter_count))
         output_slope = self._activation_slopes(y, last=True)
+        inputs_count, direct_start = self.input_count, self.parameter_count - self._direct_count
         for k in range(self.output_count):
+            if self.direct:
+                row = slice(direct_start + k * inputs_count, direct_start + (k + 1) * inputs_count)
+                jacobian[:, k, row] = output_slope[:, k : k + 1] * activations[0]
             delta = np.zeros_like(y)
             delta[:, k] = output_slope[:, k]
             for index in range(len(layers) - 1, -1, -1):
@@ -213,14 +242,15 @@ def nguyen_widrow(
 
     Logsig layers get Nguyen-Widrow weights spreading their active regions over the inputs'
     ranges (the layer below's outputs span [0, 1]); inputs that never vary get zero weights.
-    A linear output layer, having no finite active region, gets uniform draws in [-1, 1].
+    A linear output layer, having no finite active region, gets uniform draws in [-1, 1];
+    direct connections start at zero.
 
     Args:
         network: the net to initialise.
         input_ranges: (inputs, 2) minimum and maximum of each input as the net sees it.
         rng: the only source of randomness.
     """
-    weights = np.empty(network.parameter_count)
+    weights = np.zeros(network.parameter_count)
     layers = network.layers(weights)
     ranges = np.asarray(input_ranges, dtype=float).reshape(network.input_count, 2)
     for index, layer in enumerate(layers):
