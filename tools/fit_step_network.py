@@ -1,4 +1,4 @@
-"""How precisely a small logsig network learns the whole 0.1 s step of the reference engine
+"""How precisely small logsig networks learn the whole 0.1 s step of the reference engine
 (`citydrive.ann.surrogate.step`), by phase of the step.
 
     python tools/fit_step_network.py [--fleet 60] [--steps 1500] [--samples 10000]
@@ -7,10 +7,9 @@
 Drives a fleet of the shipped cars and their variants with random drivers through
 `PhysicsEngine` (both gearboxes), records every step, and trains nets (inputs, hidden logsig
 layer, linear output with direct input-output connections) with Levenberg-Marquardt or SCG
-on three problems: the step's acceleration (per g, times the car's locked inertia factor
-1 + coupling) over all phases and over the locked phase alone (clutch engaged and locked all
-step), and the slip change (compressed, asinh(change / 2 rad/s)) over all phases. Prints
-the held-out error per kind of step (20 % of the samples).
+per phase of the step (`step.PHASES`): the step's acceleration (per g), and where the engine
+does not follow the driveline, the engine speed change [rad/s]. Prints the held-out
+error per kind of step (20 % of the samples).
 """
 
 from __future__ import annotations
@@ -26,31 +25,21 @@ from citydrive.ann.nn.network import FeedForwardNetwork, nguyen_widrow
 from citydrive.ann.nn.scg import ScaledConjugateGradientSettings, train_scaled_conjugate_gradient
 from citydrive.ann.nn.training import TrainingData
 from citydrive.ann.surrogate.data import REGIMES, balanced_sample, fleet
-from citydrive.ann.surrogate.step import FEATURE_NAMES, SLIP_COMPRESSION
+from citydrive.ann.surrogate.step import FEATURE_NAMES, LOCKED, PHASES
 from citydrive.ann.surrogate.step_data import Steps, record_fleet
 from citydrive.cars import load_cars
 from citydrive.physics.params import GRAVITY
 
-COLUMN = {name: i for i, name in enumerate(FEATURE_NAMES)}
-
 
 def problems(data: Steps) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """(sample indices, targets) of each problem."""
-    x, y = data.inputs, data.targets
-    inertia = 1.0 + x[:, COLUMN["coupling"]]
-    uncensored = ~data.censored
-    locked = (
-        uncensored
-        & (np.abs(x[:, COLUMN["slip"]]) < 1e-6)
-        & (x[:, COLUMN["drive_fraction"]] == 1.0)
-        & (x[:, COLUMN["engagement"]] == 1.0)
-    )
-    everything = np.arange(len(data))
-    return {
-        "acceleration, all phases": (np.nonzero(uncensored)[0], y[:, 0] * inertia),
-        "acceleration, locked phase": (np.nonzero(locked)[0], y[:, 0] * inertia),
-        "slip change, all phases": (everything, np.arcsinh(y[:, 1] / SLIP_COMPRESSION)),
-    }
+    y, found = data.targets, {}
+    for index, phase in enumerate(PHASES):
+        rows = data.phase == index
+        found[f"acceleration, {phase}"] = (np.nonzero(rows & ~data.censored)[0], y[:, 0])
+        if index != LOCKED:
+            found[f"engine speed change, {phase}"] = (np.nonzero(rows)[0], y[:, 1])
+    return found
 
 
 def fit(data: Steps, rows: np.ndarray, target: np.ndarray, args, rng) -> dict:
@@ -77,11 +66,13 @@ def fit(data: Steps, rows: np.ndarray, target: np.ndarray, args, rng) -> dict:
         if mask.any():
             kinds[name] = {
                 "rms": float(np.sqrt(np.mean(error[mask] ** 2))),
+                "mean": float(np.mean(error[mask])),
                 "max": float(np.max(np.abs(error[mask]))),
                 "samples": int(mask.sum()),
             }
     return {
         "rms": float(np.sqrt(np.mean(error**2))),
+        "mean": float(np.mean(error)),
         "max": float(np.max(np.abs(error))),
         "epochs": result.epochs,
         "stop_reason": str(result.stop_reason),
@@ -100,6 +91,7 @@ def main() -> None:
     parser.add_argument("--epochs", type=int, default=150)
     parser.add_argument("--trainer", choices=("lm", "scg"), default="lm")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--only", default="", help="train only problems whose name has this")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
     rng = np.random.default_rng(args.seed)
@@ -111,27 +103,35 @@ def main() -> None:
     ]
     data = Steps.concatenate(parts)
     data_seconds = time.perf_counter() - started
-    results = {name: fit(data, rows, y, args, rng) for name, (rows, y) in problems(data).items()}
+    results = {
+        name: fit(data, rows, y, args, rng)
+        for name, (rows, y) in problems(data).items()
+        if args.only in name
+    }
     if args.json:
         report = {"settings": vars(args), "data_seconds": round(data_seconds, 1), **results}
         print(json.dumps(report, indent=2))
         return
     print(
-        f"{len(data)} steps recorded in {data_seconds:.0f} s; nets ({len(FEATURE_NAMES)}, "
-        f"{args.hidden}, 1) with direct connections, {args.trainer}, held-out 20 %\n"
+        f"{len(data)} steps recorded in {data_seconds:.0f} s "
+        f"({np.mean(data.phase == LOCKED):.0%} locked); "
+        f"nets ({len(FEATURE_NAMES)}, {args.hidden}, 1) with direct connections, "
+        f"{args.trainer}, held-out 20 %\n"
     )
-    print("| problem | kind of step | RMS | max | samples |\n|---|---|---|---|---|")
+    print("| problem | kind of step | RMS | mean | max | samples |\n|---|---|---|---|---|---|")
     for name, result in results.items():
         unit = f" (x g: {result['rms'] * GRAVITY:.4f} m/s^2)" if "acceleration" in name else ""
         print(
-            f"| {name} | all{unit} | {result['rms']:.2e} | {result['max']:.2e} | "
-            f"{sum(k['samples'] for k in result['kinds'].values())} |"
+            f"| {name} | all{unit} | {result['rms']:.2e} | {result['mean']:.1e} | "
+            f"{result['max']:.2e} | {sum(k['samples'] for k in result['kinds'].values())} |"
         )
         for kind, k in result["kinds"].items():
-            print(f"| | {kind} | {k['rms']:.2e} | {k['max']:.2e} | {k['samples']} |")
+            print(
+                f"| | {kind} | {k['rms']:.2e} | {k['mean']:.1e} | {k['max']:.2e} | {k['samples']} |"
+            )
         print(
             f"| | ({result['epochs']} epochs, {result['stop_reason']}, {result['seconds']} s, "
-            f"{result['parameters']} weights) | | | |"
+            f"{result['parameters']} weights) | | | | |"
         )
 
 

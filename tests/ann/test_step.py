@@ -11,7 +11,11 @@ from citydrive.ann.surrogate.driver import RandomDrivers
 from citydrive.ann.surrogate.step import (
     FEATURE_NAMES,
     LOCK_SLIP,
+    LOCKED,
+    SLIPPING,
     STEP,
+    clutch_holds,
+    phase_of,
     step_end,
     step_start,
     targets,
@@ -32,7 +36,9 @@ CARS = load_cars()
 def test_the_reference_step_comes_back_from_its_targets(gearbox):
     """On random drives: gear and shift timer are the reference's, and the targets put
     through `step_end` give the reference's speed, engine speed and running flag (the clutch
-    lock only moves an engine that the reference left within `LOCK_SLIP` of the driveline)."""
+    lock only moves an engine that the reference left within `LOCK_SLIP` of the driveline;
+    the coasting rule never clips the reference); a clutch the reference kept locked passes
+    the capacity rule."""
     automatic = gearbox == "automatic"
     rng = np.random.default_rng(2)
     fleet = [CARS[i % len(CARS)] for i in range(36)]
@@ -48,13 +54,19 @@ def test_the_reference_step_comes_back_from_its_targets(gearbox):
         )
         np.testing.assert_array_equal(start.gear, new.gear)
         np.testing.assert_allclose(start.shift_remaining, new.shift_remaining, atol=1e-12)
-        acceleration, slip_change, _ = targets(start, new.speed, new.engine_speed, ArrayMath)
-        speed, engine_speed, running, _ = step_end(
-            engine.params, start, acceleration, slip_change, ArrayMath
+        acceleration, engine_change, _ = targets(start, new.speed, new.engine_speed, ArrayMath)
+        phase = phase_of(start, ArrayMath)
+        along = start.sign * new.speed
+        kept = np.abs(new.engine_speed - along * start.rho) <= LOCK_SLIP
+        phase = np.where((phase == LOCKED) & ~kept, SLIPPING, phase)
+        speed, engine_speed, running = step_end(
+            engine.params, start, phase, acceleration, engine_change, ArrayMath
         )
         np.testing.assert_allclose(speed, new.speed, atol=1e-9)
         np.testing.assert_allclose(engine_speed, new.engine_speed, atol=LOCK_SLIP + 1e-9)
         np.testing.assert_array_equal(running, new.engine_running)
+        holds = clutch_holds(start, acceleration, ArrayMath)
+        assert np.all(holds[phase == LOCKED])
         states = new
 
 

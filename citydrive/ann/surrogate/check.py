@@ -49,11 +49,16 @@ class AccelerationComparison:
 
 
 def compare_acceleration(
-    car: CarSpec, model: SurrogateModel | None = None, gearbox: Gearbox = "manual"
+    car: CarSpec,
+    model: SurrogateModel | None = None,
+    gearbox: Gearbox = "manual",
+    engine: Engine | None = None,
 ) -> AccelerationComparison:
-    """The acceleration test of `car` with `PhysicsEngine` and with `AnnEngine`."""
+    """The acceleration test of `car` with `PhysicsEngine` and with `engine` (default:
+    `AnnEngine` with `model`)."""
     reference = acceleration_run(PhysicsEngine(car, gearbox=gearbox)).times
-    surrogate = acceleration_run(AnnEngine(car, gearbox=gearbox, model=model)).times
+    engine = engine if engine is not None else AnnEngine(car, gearbox=gearbox, model=model)
+    surrogate = acceleration_run(engine).times
     return AccelerationComparison(car.name, dict(reference), dict(surrogate))
 
 
@@ -114,9 +119,11 @@ def compare_replay(
     ticks: Sequence[Mapping],
     gearbox: Gearbox = "manual",
     model: SurrogateModel | None = None,
+    engine: Engine | None = None,
 ) -> ReplayComparison:
     """Replay a lesson log's `ticks` (dictionaries with x, y, heading, steer, throttle,
-    brake, clutch, gear) through `PhysicsEngine` and `AnnEngine`.
+    brake, clutch, gear) through `PhysicsEngine` and `engine` (default: `AnnEngine` with
+    `model`).
 
     Both start standing at the first tick's pose, as the lesson did (the first tick's pose
     is the start pose: the lesson's driver stands still at first).
@@ -124,7 +131,9 @@ def compare_replay(
     controls = controls_from_ticks(ticks)
     first = ticks[0]
     reference_engine = PhysicsEngine(car, gearbox=gearbox)
-    surrogate_engine = AnnEngine(car, gearbox=gearbox, model=model)
+    surrogate_engine = (
+        engine if engine is not None else AnnEngine(car, gearbox=gearbox, model=model)
+    )
     pose = (float(first["x"]), float(first["y"]), float(first["heading"]))
     reference = replay(reference_engine, reference_engine.initial_state(*pose), controls)
     surrogate = replay(surrogate_engine, surrogate_engine.initial_state(*pose), controls)

@@ -93,9 +93,15 @@ def _rounded(value: float) -> str:
 def physics_fingerprint(
     layer_sizes: tuple[int, ...], car_names: Sequence[str] | None = None
 ) -> str:
+    """`behaviour_fingerprint` with the feature and output names and the network's layout."""
+    layout = {"features": FEATURE_NAMES, "outputs": OUTPUT_NAMES, "layers": list(layer_sizes)}
+    return behaviour_fingerprint(layout, car_names)
+
+
+def behaviour_fingerprint(layout: dict, car_names: Sequence[str] | None = None) -> str:
     """sha256 over what the reference engine does: the state one `PROBE_STEP` after each of
     `PROBES`, for each car of `car_names` (default: the shipped cars), to `PROBE_DIGITS`
-    significant digits; with the feature and output names and the network's layout."""
+    significant digits; with a network's `layout` (JSON-able: its inputs, outputs, sizes)."""
     chunks = []
     for car in _trained(car_names):
         engine = PhysicsEngine(car)
@@ -105,7 +111,6 @@ def physics_fingerprint(
             after = engine.step(state, controls, PROBE_STEP)
             values = dataclasses.astuple(after)
             chunks.append((car.name, " ".join(_rounded(float(v)) for v in values).encode()))
-    layout = {"features": FEATURE_NAMES, "outputs": OUTPUT_NAMES, "layers": list(layer_sizes)}
     chunks.append(("layout", json.dumps(layout, sort_keys=True).encode()))
     return _digest(chunks)
 

@@ -1,23 +1,22 @@
-"""The formulation of a network that computes the whole 0.1 s step (the successor of the
-estimate-based `features`, measured by `tools/fit_step_network.py`; `AnnEngine` does not use
-it yet): what the network sees and yields, and the discrete rules around it. Works on floats
-or arrays (see `citydrive.physics.mathops`).
+"""The formulation of the network engine (`step_engine`), whose networks compute the whole
+0.1 s step: what they see and yield, and the discrete rules around them. Works on floats or
+arrays (see `citydrive.physics.mathops`).
 
-Before the network (`step_start`), closed-form and shared with the reference engine: the
+Before the networks (`step_start`), closed-form and shared with the reference engine: the
 gear request (`manual_gear_change` / `automatic_gear_change`), the restart rule and the
 shift timer's countdown over the reference's substeps; then the paper's physical quantities
 at the step's start: torque at the current engine speed, traction force, air and rolling
-resistance, brake force, clutch capacity, and the car's constants (`FEATURE_NAMES`).
+resistance, brake force, clutch capacity (each as an acceleration per the mass it moves),
+and the car's constants (`FEATURE_NAMES`); and the phase of the step (`phase_of`).
 
 Everything is seen along the drive direction `sign` (+1 forward gears, -1 reverse; in
 neutral the sign of the speed), so one network serves forwards and backwards.
 
-What the network yields (`OUTPUT_NAMES`): the step's mean acceleration along the drive
-direction per g, and the change of clutch slip (engine speed minus the driveline's), each
-for the whole step: no closed-form driveline model stands behind them. After the network
-(`step_end`) only discrete rules: holding at standstill (a car is never pushed through
-zero speed within a step), the clutch's lock (a slip the network brings within
-`LOCK_SLIP` of zero while the clutch transmits is zero) and the stall rule (below
+What the networks yield (`OUTPUT_NAMES`): the step's mean acceleration along the drive
+direction per g, and where the clutch is not locked the engine speed change, each for the
+whole step: no closed-form driveline model stands behind them. After the networks
+(`clutch_holds`, `step_end`) only discrete rules: a locked clutch that cannot pass the
+torque slips; holding at standstill; the clutch's lock; the stall rule (below
 `STALL_FRACTION` of idle speed). The rev limiter's cut is in the torque input (the
 reference's fuel cut takes the torque away; nothing caps an engine the wheels drive).
 """
@@ -54,29 +53,47 @@ VARYING_NAMES: tuple[str, ...] = (
     "engine_per_idle",
     "slip",
     "torque_share",
-    "torque_slope",
-    "traction_per_mass",
-    "clutch_per_mass",
-    "air_per_mass",
-    "rolling_per_mass",
-    "brake_per_mass",
-    "capacity_share",
     "engagement",
     "drive_fraction",
     "throttle",
     "running",
+    "traction_locked",
+    "air_locked",
+    "rolling_locked",
+    "brake_locked",
+    "traction_braking",
+    "air_braking",
+    "rolling_braking",
+    "brake_braking",
+    "torque_feedback",
+    "air_feedback",
+    "clutch_free",
+    "air_free",
+    "rolling_free",
+    "brake_free",
+    "torque_engine",
+    "clutch_engine",
 )
 """Inputs that change from step to step. Units: speed along the drive direction [m/s];
 engine speed per idle speed [-]; slip, engine minus driveline speed, held to
 +-`SLIP_INPUT_LIMIT` [rad/s]; engine torque at the current engine speed and throttle per
-peak torque [-]; its slope over engine speed per peak torque per idle speed [-]; the
-traction force that torque gives at the wheels in the engaged gear (the paper's TF, over the
-share of the step with drive, 0 with the clutch open), the traction force the clutch's
-capacity gives in the direction of the slip (0 at no slip), air resistance (AR), rolling
-resistance (RR) and brake force, each per the car's mass with its wheels [m/s^2]; clutch
-capacity (engagement, held to the driven tyres' grip) per peak torque [-]; engagement
-[0, 1]; share of the step with drive possible (shift timing) [-]; throttle pedal [0, 1];
-running: 0 or 1."""
+peak torque [-]; engagement [0, 1]; share of the step with drive possible (shift timing)
+[-]; throttle pedal [0, 1]; running: 0 or 1.
+
+Then the paper's forces at the step's start as accelerations [g], in two units: per the
+car's mass with the engine's inertia reflected through the engaged gear (`_locked`: what a
+locked clutch accelerates) and per the car's mass with its wheels alone (`_free`: what a
+slipping or open clutch leaves the road wheels to), and in a third for engine braking
+(`_braking`: per the mass with the engine's inertia reflected without the driveline's
+efficiency loss, as when the wheels drive the engine): traction force TF at the engine's
+torque (0 unless the clutch transmits, times the drive share of the step), air resistance
+AR, rolling resistance RR and brake force (the last two against the motion, forwards at
+rest), and the traction the clutch carries at its capacity
+in the direction of the slip (0 at no slip). How much of a speed change the torque curve and
+the air resistance feed back within the step, per unit speed change over a step, locked
+(`torque_feedback`, `air_feedback`) [-]. The engine's own torque and the clutch's capacity
+in the direction of the slip as engine speed change over a step, per the engine's inertia
+[rad/s]."""
 CONSTANT_NAMES: tuple[str, ...] = (
     "mass",
     "wheel_radius",
@@ -94,13 +111,9 @@ to the wheels per mass, J_e (x_g x_d / R_w)^2 eta / M [-]; the driveline efficie
 automatic gearbox: 0 or 1."""
 FEATURE_NAMES: tuple[str, ...] = VARYING_NAMES + CONSTANT_NAMES
 """The network's inputs, in order."""
-OUTPUT_NAMES: tuple[str, ...] = ("acceleration_per_g", "slip_change")
-"""What the network yields for a step: the mean acceleration along the drive direction per
-g [-], and the change of clutch slip [rad/s] (compressed, see `SLIP_COMPRESSION`)."""
-SLIP_COMPRESSION = 2.0
-"""s of the slip output's compression: the network's output z means a slip change
-s sinh(z) [rad/s], so small changes (a clutch about to lock, an idling engine) are learnt
-as finely as a clutch dropped at 300 rad/s of slip."""
+OUTPUT_NAMES: tuple[str, ...] = ("acceleration_per_g", "engine_change")
+"""What the networks yield for a step: the mean acceleration along the drive direction per
+g [-], and (where the clutch is not locked) the change of engine speed [rad/s]."""
 
 SLIP_INPUT_LIMIT = 400.0
 """The slip input is held within +- this: beyond it (a wrong gear at speed) the clutch
@@ -119,10 +132,13 @@ class GearValues:
     """Overall ratio x_g x_d, negative in reverse, 0 in neutral [-]."""
     rho: object
     """Driveline speed per road speed, |ratio| / R_w [rad/m]."""
-    traction_gain: object
-    """Traction force per engine torque per mass, rho eta / M [1/(kg m)]."""
     grip_factor: object
     """Clutch torque the driven tyres' grip allows per axle load [m]."""
+    locked_per_g: object
+    """1 / (g (M_eff + J_e rho^2 eta)): acceleration in g per force of the car with its
+    engine coupled through this gear, the engine driving [1/N]."""
+    braking_per_g: object
+    """1 / (g (M_eff + J_e rho^2)): the same, the wheels driving the engine [1/N]."""
 
 
 def gear_values(p: CarParams, gear_index: int) -> GearValues:
@@ -132,8 +148,10 @@ def gear_values(p: CarParams, gear_index: int) -> GearValues:
     return GearValues(
         ratio=ratio,
         rho=rho,
-        traction_gain=rho * p.driveline_efficiency / p.effective_mass,
         grip_factor=p.grip * p.wheel_radius / (max(abs(ratio), 1e-6) * p.driveline_efficiency),
+        locked_per_g=1.0
+        / (GRAVITY * (p.effective_mass + ENGINE_INERTIA * rho * rho * p.driveline_efficiency)),
+        braking_per_g=1.0 / (GRAVITY * (p.effective_mass + ENGINE_INERTIA * rho * rho)),
     )
 
 
@@ -172,7 +190,14 @@ class StepStart:
     engine_speed: object
     """At the start, after a restart [rad/s]."""
     transmitting: object
-    """True where the clutch can pass torque this step."""
+    """True where the clutch can pass torque at the step's start."""
+    drive: object
+    """True where it may pass torque some time within the step (an automatic's clutch
+    closes as the engine speeds up)."""
+    torque: object
+    """Engine torque at the start [N m]."""
+    capacity: object
+    """Torque the clutch (and the driven tyres' grip) can carry [N m]."""
     inputs: tuple
     """The network's varying inputs in `VARYING_NAMES` order."""
 
@@ -264,28 +289,42 @@ def step_start(p: CarParams, lookup, s, u, request, automatic: bool, xp) -> Step
     )
     torque = engine_torque(p, w, u.throttle, running, xp)
     slope = torque_slope(p, w, u.throttle, running, xp)
-    per_mass = 1.0 / p.effective_mass
-    brake = xp.minimum(u.brake * p.max_brake_force, p.grip * p.mass * GRAVITY)
-    rolling = p.rolling_force * (1.0 + ROLLING_RESISTANCE_SPEED_SQUARED * speed * speed)
-    per_peak = 1.0 / p.peak_torque
+    backwards = xp.where(speed < 0.0, -1.0, 1.0)
+    brake = backwards * xp.minimum(u.brake * p.max_brake_force, p.grip * p.mass * GRAVITY)
+    rolling = backwards * p.rolling_force * (1.0 + ROLLING_RESISTANCE_SPEED_SQUARED * speed**2)
+    air = p.drag_factor * speed * xp.absolute(speed)
     slip = w - driveline
     transmitting = capacity > 0.0
+    locked = g.locked_per_g
+    free = 1.0 / (p.effective_mass * GRAVITY)
+    traction = xp.where(transmitting, torque * g.rho * p.driveline_efficiency * fraction, 0.0)
+    clutch = xp.sign(slip) * capacity
+    engine = STEP / ENGINE_INERTIA
     inputs = (
         speed,
         w / p.idle_speed,
         xp.clip(slip, -SLIP_INPUT_LIMIT, SLIP_INPUT_LIMIT),
-        torque * per_peak,
-        slope * p.idle_speed * per_peak,
-        xp.where(transmitting, torque * g.traction_gain * fraction, 0.0),
-        xp.sign(slip) * capacity * g.traction_gain * fraction,
-        p.drag_factor * speed * xp.absolute(speed) * per_mass,
-        rolling * per_mass,
-        brake * per_mass,
-        capacity * per_peak,
+        torque / p.peak_torque,
         engagement,
         fraction,
         u.throttle,
         xp.where(running, 1.0, 0.0),
+        traction * locked,
+        air * locked,
+        rolling * locked,
+        brake * locked,
+        traction / p.driveline_efficiency * g.braking_per_g,
+        air * g.braking_per_g,
+        rolling * g.braking_per_g,
+        brake * g.braking_per_g,
+        slope * g.rho * g.rho * p.driveline_efficiency * locked * GRAVITY * STEP,
+        2.0 * p.drag_factor * xp.absolute(speed) * locked * GRAVITY * STEP,
+        clutch * g.rho * p.driveline_efficiency * fraction * free,
+        air * free,
+        rolling * free,
+        brake * free,
+        torque * engine,
+        clutch * engine,
     )
     return StepStart(
         gear=gear,
@@ -296,26 +335,69 @@ def step_start(p: CarParams, lookup, s, u, request, automatic: bool, xp) -> Step
         slip=slip,
         engine_speed=w,
         transmitting=transmitting,
+        drive=transmitting | ((fraction > 0.0) & automatic),
+        torque=torque,
+        capacity=capacity,
         inputs=inputs,
     )
 
 
-def step_end(p: CarParams, start: StepStart, acceleration_per_g, slip_change, xp):
-    """Speed [m/s], engine speed [rad/s], running flag and clutch slip [rad/s] after the step,
-    from the network's outputs and the discrete rules.
+PHASES = ("locked", "open", "slipping")
+"""The step's phases, each with its own networks: the clutch locked (it transmits all step
+and the engine turns with the driveline, within `LOCK_SLIP`), open (no torque can pass all
+step: neutral, a gear change all step, the pedal down), slipping (everything else: the
+clutch slips, closes, or a gear change ends within the step)."""
+LOCKED, OPEN, SLIPPING = range(3)
+
+
+def phase_of(start: StepStart, xp):
+    """Index into `PHASES` of each step, from the state at its start."""
+    locked = start.transmitting & (xp.absolute(start.slip) <= LOCK_SLIP) & (start.inputs[5] == 1.0)
+    return xp.where(locked, LOCKED, xp.where(start.drive, SLIPPING, OPEN))
+
+
+def clutch_holds(start: StepStart, acceleration_per_g, xp):
+    """Where a locked clutch stays locked: the torque it must pass for the network's
+    acceleration (the engine's torque less what speeds up the engine's own inertia with the
+    driveline) is within its capacity."""
+    needed = start.torque - ENGINE_INERTIA * start.rho * GRAVITY * acceleration_per_g
+    return xp.absolute(needed) <= start.capacity
+
+
+def step_end(p: CarParams, start: StepStart, phase, acceleration_per_g, engine_change, xp):
+    """Speed [m/s], engine speed [rad/s] and running flag after the step, from the network's
+    outputs and the discrete rules.
 
     Holding at standstill: a car moving along (or standing in) its drive direction never
-    ends the step moving against it, nor one moving against it with it; the clutch's lock;
-    the stall rule.
+    ends the step moving against it, nor one moving against it with it; without drive (the
+    open phase) it never gains speed. The clutch's lock:
+    a locked phase's engine turns with the driveline, and so does one whose slip the network
+    brings within `LOCK_SLIP` of zero while the clutch may transmit, or through zero where
+    the clutch can pass torque all step and hold the lock (`clutch_holds`; one that cannot
+    locks and lets go again within the step, as the reference's does). The stall
+    rule.
+
+    Args:
+        phase: index into `PHASES` of each step.
+        engine_change: the network's engine speed change (unused where locked) [rad/s].
     """
-    speed, slip = start.inputs[0], start.slip
+    speed = start.inputs[0]
     along = speed + STEP * GRAVITY * acceleration_per_g
     along = xp.where(speed >= 0.0, xp.maximum(along, 0.0), xp.minimum(along, 0.0))
-    slip = slip + slip_change
-    slip = xp.where(start.transmitting & (xp.absolute(slip) <= LOCK_SLIP), 0.0, slip)
-    engine_speed = xp.maximum(along * start.rho + slip, 0.0)
+    coasting = xp.where(speed >= 0.0, xp.minimum(along, speed), xp.maximum(along, speed))
+    along = xp.where(phase == OPEN, coasting, along)
+    driveline = along * start.rho
+    free = start.engine_speed + engine_change
+    slip = free - driveline
+    crossed = (xp.absolute(slip) <= LOCK_SLIP) | (
+        (slip * start.slip < 0.0)
+        & (start.inputs[5] == 1.0)
+        & clutch_holds(start, acceleration_per_g, xp)
+    )
+    locks = (phase == LOCKED) | (start.drive & crossed)
+    engine_speed = xp.maximum(xp.where(locks, driveline, free), 0.0)
     running = start.running & (engine_speed >= STALL_FRACTION * p.idle_speed)
-    return start.sign * along, engine_speed, running, slip
+    return start.sign * along, engine_speed, running
 
 
 def targets(start: StepStart, new_speed, new_engine_speed, xp):
@@ -323,10 +405,8 @@ def targets(start: StepStart, new_speed, new_engine_speed, xp):
     `new_engine_speed` (up to the discrete rules), and whether the acceleration target is
     censored: a car that ends the step at rest only bounds it.
 
-    Returns (acceleration per g [-], slip change [rad/s], censored).
+    Returns (acceleration per g [-], engine speed change [rad/s], censored).
     """
-    speed, slip = start.inputs[0], start.slip
     along = start.sign * new_speed
-    acceleration_per_g = (along - speed) / (STEP * GRAVITY)
-    slip_change = new_engine_speed - along * start.rho - slip
-    return acceleration_per_g, slip_change, along == 0.0
+    acceleration_per_g = (along - start.inputs[0]) / (STEP * GRAVITY)
+    return acceleration_per_g, new_engine_speed - start.engine_speed, along == 0.0

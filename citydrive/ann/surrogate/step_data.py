@@ -16,7 +16,16 @@ import numpy as np
 
 from citydrive.ann.surrogate.data import regime_of
 from citydrive.ann.surrogate.driver import RandomDrivers
-from citydrive.ann.surrogate.step import STEP, VARYING_NAMES, step_start, targets
+from citydrive.ann.surrogate.step import (
+    LOCK_SLIP,
+    LOCKED,
+    SLIPPING,
+    STEP,
+    VARYING_NAMES,
+    phase_of,
+    step_start,
+    targets,
+)
 from citydrive.ann.surrogate.tables import FleetTables
 from citydrive.cars.spec import CarSpec
 from citydrive.physics.mathops import ArrayMath
@@ -30,8 +39,8 @@ StepProgress = Callable[[int, int], None]
 @dataclass(frozen=True)
 class Steps:
     """Recorded steps: the network's inputs (samples, `step.FEATURE_NAMES`) and what the
-    reference did, as the network's outputs would give it (samples, 2): acceleration per g
-    [-], slip change [rad/s]."""
+    reference did, as the networks' outputs would give it (samples, 2): acceleration per g
+    [-], engine speed change [rad/s]."""
 
     inputs: np.ndarray
     targets: np.ndarray
@@ -39,6 +48,9 @@ class Steps:
     """True where the car ended the step at rest: its acceleration target is only a bound."""
     regime: np.ndarray
     """Index into `data.REGIMES` per sample."""
+    phase: np.ndarray
+    """Index into `step.PHASES` of the network that learns the sample: a step that starts
+    locked and that the reference does not keep locked is learnt as slipping."""
 
     def __len__(self) -> int:
         return len(self.inputs)
@@ -86,11 +98,15 @@ def _record(start, constants: np.ndarray, controls, new: VehicleBatch) -> Steps:
     size = len(new.speed)
     varying = [np.broadcast_to(np.asarray(v, dtype=float), (size,)) for v in start.inputs]
     columns = dict(zip(VARYING_NAMES, varying, strict=True))
-    acceleration, slip_change, censored = targets(start, new.speed, new.engine_speed, ArrayMath)
+    acceleration, engine_change, censored = targets(start, new.speed, new.engine_speed, ArrayMath)
     along = start.sign * new.speed
+    phase = np.broadcast_to(phase_of(start, ArrayMath), (size,))
+    kept = np.abs(new.engine_speed - along * start.rho) <= LOCK_SLIP
+    phase = np.where((phase == LOCKED) & ~kept, SLIPPING, phase)
     return Steps(
         inputs=np.concatenate([np.stack(varying, axis=1), constants], axis=1),
-        targets=np.stack([acceleration, slip_change], axis=1),
+        targets=np.stack([acceleration, engine_change], axis=1),
         censored=np.asarray(censored),
         regime=regime_of(columns, controls.brake, new.engine_running, along),
+        phase=phase,
     )

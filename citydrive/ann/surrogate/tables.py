@@ -52,12 +52,14 @@ class FleetTables:
         for car, p in zip(cars, singles, strict=True):
             top = len(p.overall_ratios) - 1
             gears = [gear_values(p, min(i, top)) for i in range(width)]
-            values.append([(g.ratio, g.rho, g.traction_gain, g.grip_factor) for g in gears])
+            values.append(
+                [(g.ratio, g.rho, g.grip_factor, g.locked_per_g, g.braking_per_g) for g in gears]
+            )
             constants.append(
                 [constant_inputs(car, p, automatic, min(i, top)) for i in range(width)]
             )
         self.values = np.array(values, dtype=float)
-        """(cars, gear index, 4): ratio, rho, traction gain, grip factor."""
+        """(cars, gear index, 5): ratio, rho, grip factor, locked accelerations per force."""
         self.constants = np.array(constants, dtype=float)
         """(cars, gear index, constant inputs)."""
         self.rows = np.arange(len(cars))
@@ -65,7 +67,7 @@ class FleetTables:
     def __call__(self, gear: np.ndarray) -> GearValues:
         """Each car's engaged gear's values."""
         picked = self.values[self.rows, gear + 1]
-        return GearValues(picked[:, 0], picked[:, 1], picked[:, 2], picked[:, 3])
+        return GearValues(*(picked[:, i] for i in range(picked.shape[1])))
 
     def constant_inputs(self, gear: np.ndarray) -> np.ndarray:
         """(cars, constant inputs) in each car's engaged gear."""

@@ -1,0 +1,121 @@
+"""The network engine (`step_engine.NetworkEngine`), its weight file and its training."""
+
+from __future__ import annotations
+
+import dataclasses
+import warnings
+
+import numpy as np
+import pytest
+
+from citydrive.ann.surrogate.model import CarRangeWarning, SurrogateFileError
+from citydrive.ann.surrogate.step_engine import NetworkEngine
+from citydrive.ann.surrogate.step_model import NET_NAMES, load_step_model, shipped_step_model
+from citydrive.ann.surrogate.step_train import StepSettings, train_step_model
+from citydrive.cars import load_car, load_cars
+from citydrive.physics.acceleration import acceleration_run
+from citydrive.physics.types import Controls, ControlsBatch, VehicleBatch
+
+TINY = StepSettings(fleet_size=6, steps=120, samples=300, hidden=3, epochs=2, scg_epochs=2)
+
+
+@pytest.fixture(scope="module")
+def tiny_model():
+    return train_step_model(load_cars(), TINY)
+
+
+def _drive(engine, steps=120):
+    """A launch, a cruise and a stop: the states after each step."""
+    state = engine.initial_state()
+    states = []
+    for step in range(steps):
+        t = step * 0.1
+        controls = Controls(
+            throttle=0.7 if t < 8 else 0.0,
+            clutch=max(0.0, 1.0 - t / 1.5) if t < 8 else 1.0,
+            brake=0.5 if t >= 9 else 0.0,
+            steer=0.1 if 4 < t < 6 else 0.0,
+            gear_request=1 if step == 0 else None,
+        )
+        state = engine.step(state, controls, 0.1)
+        states.append(state)
+    return states
+
+
+@pytest.mark.parametrize("gearbox", ["manual", "automatic"])
+def test_one_car_and_a_batch_give_the_same_steps(gearbox):
+    cars = load_cars()
+    singles = [NetworkEngine(c, gearbox) for c in cars]
+    fleet = NetworkEngine(cars, gearbox)
+    states = [e.initial_state() for e in singles]
+    for step in range(80):
+        controls = Controls(
+            throttle=0.8, clutch=max(0.0, 1.0 - step / 15), gear_request=1 if step == 0 else None
+        )
+        batch = fleet.step_batch(
+            VehicleBatch.from_states(states), ControlsBatch.from_controls([controls] * 6), 0.1
+        )
+        states = [e.step(s, controls, 0.1) for e, s in zip(singles, states, strict=True)]
+        for field in ("speed", "engine_speed", "x", "gear"):
+            got = getattr(batch, field)
+            wanted = [getattr(s, field) for s in states]
+            np.testing.assert_allclose(got, wanted, rtol=1e-9, atol=1e-9, err_msg=field)
+
+
+def test_the_car_moves_off_cruises_and_stops():
+    states = _drive(NetworkEngine(load_car("civic")))
+    assert max(s.speed for s in states) > 5.0
+    assert states[-1].speed == 0.0
+    assert all(s.engine_running for s in states)
+
+
+def test_without_the_network_the_engine_is_far_off():
+    car = load_car("focus")
+    times = acceleration_run(NetworkEngine(car)).times
+    ablated = acceleration_run(NetworkEngine(car, ablate=True)).times
+    assert times[100] is not None
+    assert ablated[100] is None or abs(ablated[100] - times[100]) > 0.05 * times[100]
+
+
+def test_a_car_outside_the_training_range_is_named():
+    heavy = dataclasses.replace(load_car("civic"), name="heavy", mass=4000.0)
+    with pytest.warns(CarRangeWarning, match="heavy.*mass"):
+        engine = NetworkEngine(heavy)
+    assert any("mass" in p for p in engine.range_problems["heavy"])
+
+
+def test_shipped_cars_are_inside_the_range():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", CarRangeWarning)
+        NetworkEngine(load_cars())
+
+
+def test_the_weight_file_round_trips(tmp_path, tiny_model):
+    path = tmp_path / "step.npz"
+    tiny_model.save(path)
+    again = load_step_model(path)
+    assert tuple(again.nets) == NET_NAMES
+    for name in NET_NAMES:
+        np.testing.assert_array_equal(again.nets[name].weights, tiny_model.nets[name].weights)
+        assert again.nets[name].output_mean == tiny_model.nets[name].output_mean
+    assert again.info["settings"]["seed"] == TINY.seed
+
+
+def test_a_damaged_weight_file_is_an_error(tmp_path):
+    path = tmp_path / "step.npz"
+    path.write_bytes(b"not a weight file")
+    with pytest.raises(SurrogateFileError, match="not a readable"):
+        load_step_model(path)
+
+
+def test_training_is_reproducible_from_its_seed(tiny_model):
+    again = train_step_model(load_cars(), TINY)
+    for name in NET_NAMES:
+        np.testing.assert_array_equal(again.nets[name].weights, tiny_model.nets[name].weights)
+    record = tiny_model.info["nets"]["locked_acceleration"]
+    assert {"lm_rms", "scg_rms", "linear_rms"} <= set(record)
+
+
+def test_the_shipped_nets_beat_their_linear_start():
+    for name, record in shipped_step_model().info["nets"].items():
+        assert record["lm_rms"] < record["linear_rms"], name
