@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 from citydrive.ann.surrogate.step_model import STEP_WEIGHTS
@@ -26,6 +27,7 @@ def main() -> None:
     parser.add_argument("--hidden", type=int, default=defaults.hidden)
     parser.add_argument("--epochs", type=int, default=defaults.epochs)
     parser.add_argument("--scg-epochs", type=int, default=defaults.scg_epochs)
+    parser.add_argument("--leave-out", action="append", default=[], help="train without this car")
     args = parser.parse_args()
     settings = StepSettings(
         seed=args.seed,
@@ -36,10 +38,35 @@ def main() -> None:
         epochs=args.epochs,
         scg_epochs=args.scg_epochs,
     )
-    model = train_step_model(load_cars(), settings, progress=print)
+    cars = [c for c in load_cars() if c.name not in set(args.leave_out)]
+    model = train_step_model(cars, settings, note, lambda name: bar(name, args.epochs))
     model.save(args.out)
     print(json.dumps(model.info["nets"], indent=1))
     print(f"wrote {args.out} in {model.info['seconds']} s")
+    if model.info["interrupted"]:
+        sys.exit(130)
+
+
+def note(text: str) -> None:
+    """A line of progress on stderr."""
+    print(text, file=sys.stderr, flush=True)
+
+
+def bar(name: str, epochs: int):
+    """A progress bar on stderr for the epochs of net `name`."""
+
+    def show(epoch: int, train: float, validation: float | None, mu: float) -> None:
+        filled = round(30 * epoch / max(epochs, 1))
+        tail = "\n" if epoch >= epochs else ""
+        print(
+            f"\r{name:22s} [{'#' * filled}{'.' * (30 - filled)}] {epoch:4d}/{epochs} "
+            f"train MSE {train:.3e} validation MSE {validation or 0.0:.3e}{tail}",
+            end="",
+            file=sys.stderr,
+            flush=True,
+        )
+
+    return show
 
 
 if __name__ == "__main__":

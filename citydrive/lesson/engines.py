@@ -1,5 +1,6 @@
 """Engines by name, as the command line and lesson files name them: the reference and the
-paper's (`physics`) and the ANN engine (`ann`)."""
+paper's (`physics`, `paper`), the ANN engine (`ann`) and the network engine whose networks
+compute every step (`ann-step`)."""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ from citydrive.physics.paper import PaperEngine
 from citydrive.physics.reference import Gearbox, PhysicsEngine
 from citydrive.physics.types import Engine
 
-ENGINE_NAMES = ("physics", "paper", "ann")
+ENGINE_NAMES = ("physics", "paper", "ann", "ann-step")
 """Engines a lesson or the acceleration test can use."""
 
 
@@ -25,4 +26,8 @@ def make_engine(name: str, car: CarSpec, gearbox: Gearbox = "manual") -> Engine:
         return PaperEngine(car)
     if name == "ann":
         return AnnEngine(car, gearbox=gearbox)
+    if name == "ann-step":
+        from citydrive.ann.surrogate.step_engine import NetworkEngine
+
+        return NetworkEngine(car, gearbox=gearbox)
     raise ValueError(f"engine: expected one of {', '.join(ENGINE_NAMES)}, got {name!r}")

@@ -51,6 +51,8 @@ class Steps:
     phase: np.ndarray
     """Index into `step.PHASES` of the network that learns the sample: a step that starts
     locked and that the reference does not keep locked is learnt as slipping."""
+    ends_locked: np.ndarray
+    """True where the engine ends the step within `step.LOCK_SLIP` of the driveline."""
 
     def __len__(self) -> int:
         return len(self.inputs)
@@ -109,4 +111,5 @@ def _record(start, constants: np.ndarray, controls, new: VehicleBatch) -> Steps:
         censored=np.asarray(censored),
         regime=regime_of(columns, controls.brake, new.engine_running, along),
         phase=phase,
+        ends_locked=kept,
     )

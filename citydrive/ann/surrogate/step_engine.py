@@ -127,7 +127,7 @@ class NetworkEngine:
         CarRangeWarning: a car's constant lies outside the cars the networks were trained on.
     """
 
-    name = "ann"
+    name = "ann-step"
 
     def __init__(
         self,

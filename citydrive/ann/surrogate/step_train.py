@@ -41,13 +41,13 @@ class StepSettings:
     """Cars per gearbox (the given cars and their variants) [-]."""
     steps: int = 1500
     """Steps each car is driven [-] (at 0.1 s: 150 s)."""
-    samples: int = 6000
+    samples: int = 8000
     """Training samples per net [-]."""
     validation_share: float = 0.25
     """Validation samples per training sample [-]."""
     hidden: int = 10
     """Neurons of each net's hidden layer."""
-    epochs: int = 80
+    epochs: int = 100
     """Maximum Levenberg-Marquardt epochs per net."""
     scg_epochs: int = 300
     """Maximum SCG epochs per net (reported beside LM, not shipped)."""
@@ -57,12 +57,16 @@ class StepSettings:
 
 def net_rows(data: Steps, name: str) -> tuple[np.ndarray, np.ndarray]:
     """(sample indices, targets) of net `name`: its phase's steps; for the acceleration,
-    those that did not end at rest (the standstill hold is a rule after the net)."""
+    those that did not end at rest (the standstill hold is a rule after the net); for the
+    engine speed change, those that did not end locked (the clutch lock is a rule after the
+    net: the net learns the slip's course, and the lock takes over where it reaches zero)."""
     phase, output = name.split("_")
     rows = data.phase == PHASES.index(phase)
     if output == "acceleration":
         rows &= ~data.censored
         return np.nonzero(rows)[0], data.targets[:, 0]
+    if phase == "slipping":
+        rows &= ~data.ends_locked
     return np.nonzero(rows)[0], data.targets[:, 1]
 
 
@@ -136,8 +140,11 @@ def train_net(
             "scg_epochs": scg.epochs,
             "scg_seconds": round(scg.seconds, 1),
         }
+        interrupted = scg.interrupted
+    else:
+        interrupted = lm.interrupted
     net = PhaseNet(network.layer_sizes, lm.weights, low, high, float(np.mean(y[:cut])))
-    return net, record | {"interrupted": lm.interrupted}
+    return net, record | {"interrupted": interrupted}
 
 
 def train_step_model(
