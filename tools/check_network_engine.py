@@ -7,31 +7,24 @@ The acceleration test for every car and gearbox with the networks and with every
 output replaced by its training mean (the ablation); the lesson driven headless with the
 physics engine for every car and gearbox (or the logs in `--logs DIR`, made by an earlier
 run) and its controls replayed open-loop through both engines; leave-one-car-out 0-100
-times from `--loo DIR` (weight files `loo-<car>.npz`, trained without that car).
+times from `--loo DIR` (weight files `loo-<car>.npz`, made by `tools/train_step_model.py
+--leave-out CAR`).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import math
 import tempfile
 import warnings
 from pathlib import Path
 
 from check_surrogate import BOXES, record_lesson
 
-from citydrive.ann.surrogate.check import compare_acceleration, compare_replay
-from citydrive.ann.surrogate.report import (
-    acceleration_json,
-    acceleration_table,
-    replay_json,
-    replay_table,
-)
-from citydrive.ann.surrogate.step_engine import NetworkEngine
+from citydrive.ann.surrogate.report import acceleration_table, replay_table
+from citydrive.ann.surrogate.step_check import acceleration_rows, network_engine_report
 from citydrive.ann.surrogate.step_model import STEP_WEIGHTS, load_step_model
-from citydrive.cars import load_car, load_cars
-from citydrive.lesson.log import read_log
+from citydrive.cars import load_cars
 
 
 def leave_one_out(folder: Path) -> list[dict]:
@@ -44,16 +37,9 @@ def leave_one_out(folder: Path) -> list[dict]:
         model = load_step_model(path, check_fingerprint=False)
         if car.name in model.info.get("cars", []):
             raise ValueError(f"{path} was trained with {car.name}")
-        for box in BOXES:
-            engine = NetworkEngine(car, box, model)
-            row = compare_acceleration(car, gearbox=box, engine=engine)
+        for box, row in acceleration_rows(model, [car]):
             rows.append({"car": car.name, "gearbox": box, "deviation_100_pct": row.deviation(100)})
     return rows
-
-
-def _number(value: float) -> float | str:
-    """A figure for JSON: a target never reached is "inf" (infinitely off)."""
-    return value if math.isfinite(value) else "inf"
 
 
 def main() -> None:
@@ -67,41 +53,19 @@ def main() -> None:
     model = load_step_model(args.weights, check_fingerprint=False)
     cars = load_cars()
     warnings.simplefilter("ignore")
-    accel, ablation = [], []
-    for box in BOXES:
-        for car in cars:
-            engine = NetworkEngine(car, box, model)
-            accel.append((box, compare_acceleration(car, gearbox=box, engine=engine)))
-            ablated = NetworkEngine(car, box, model, ablate=True)
-            ablation.append((box, compare_acceleration(car, gearbox=box, engine=ablated)))
     with tempfile.TemporaryDirectory() as scratch:
         folder = args.logs or Path(scratch)
         logs = sorted(folder.glob(f"{args.lesson}-*")) if args.logs else []
         if not logs:
             logs = [record_lesson(args.lesson, c.name, b, folder) for b in BOXES for c in cars]
-        replays = []
-        for log in logs:
-            record = read_log(log)
-            car = load_car(record.header["car"])
-            box = record.header["lesson"]["gearbox"]
-            engine = NetworkEngine(car, box, model)
-            replays.append((log.name, compare_replay(car, record.ticks, box, engine=engine)))
+        report, accel, ablation, replays = network_engine_report(model, cars, logs)
     loo = leave_one_out(args.loo) if args.loo else []
-    report = {
-        "acceleration_worst_pct": max(r.worst for _, r in accel),
-        "ablation_acceleration_worst_pct": _number(max(r.worst for _, r in ablation)),
-        "ablation_acceleration_best_pct": _number(min(r.worst for _, r in ablation)),
-        "replay_worst_speed_rms_m_s": max(r.speed_rms for _, r in replays),
-        "leave_one_out_worst_100_pct": max(
-            (abs(r["deviation_100_pct"]) for r in loo), default=None
-        ),
-        "acceleration": acceleration_json(accel),
-        "ablation": acceleration_json(ablation),
-        "replays": replay_json(replays),
-        "leave_one_out": loo,
-    }
+    report["leave_one_out"] = loo
+    report["leave_one_out_worst_100_pct"] = max(
+        (abs(r["deviation_100_pct"]) for r in loo), default=None
+    )
     if args.json:
-        print(json.dumps(report, indent=2, default=str))
+        print(json.dumps(report, indent=2))
         return
     print("### Acceleration test, network engine against PhysicsEngine\n")
     print(acceleration_table(accel))

@@ -21,7 +21,8 @@ from citydrive.lesson.loop import run_lesson
 def drive(name: str, engine: str, seconds: float, folder: Path) -> dict:
     """One lesson with `engine`: distance [m], faults, completed, time driven [s]."""
     spec = find_lesson(name)
-    spec = spec.with_overrides(engine=engine, duration=min(seconds, spec.duration))
+    limit = seconds if spec.duration is None else min(seconds, spec.duration)
+    spec = spec.with_overrides(engine=engine, duration=limit)
     out = folder / f"{name}-{engine}"
     run_lesson(spec, out)
     summary = json.loads((out / "summary.json").read_text())

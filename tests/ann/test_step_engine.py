@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import argparse
 import dataclasses
+import json
 import warnings
 
 import numpy as np
@@ -13,6 +15,7 @@ from citydrive.ann.surrogate.step_engine import NetworkEngine
 from citydrive.ann.surrogate.step_model import NET_NAMES, load_step_model, shipped_step_model
 from citydrive.ann.surrogate.step_train import StepSettings, train_step_model
 from citydrive.cars import load_car, load_cars
+from citydrive.cli import ann_command
 from citydrive.physics.acceleration import acceleration_run
 from citydrive.physics.types import Controls, ControlsBatch, VehicleBatch
 
@@ -119,3 +122,33 @@ def test_training_is_reproducible_from_its_seed(tiny_model):
 def test_the_shipped_nets_beat_their_linear_start():
     for name, record in shipped_step_model().info["nets"].items():
         assert record["lm_rms"] < record["linear_rms"], name
+
+
+def _run(argv):
+    parser = argparse.ArgumentParser(prog="citydrive")
+    commands = parser.add_subparsers(dest="command", required=True)
+    ann_command.register(commands)
+    args = parser.parse_args(argv)
+    return args.run(args)
+
+
+def test_the_command_trains_the_network_engine_from_its_seed(tmp_path, capsys):
+    out = tmp_path / "step.npz"
+    tiny = ["--fleet", "6", "--steps", "120", "--samples", "300", "--epochs", "2"]
+    argv = ["ann", "train", "--engine", "ann-step", "--seed", "4", "--out", str(out), *tiny]
+    assert _run([*argv, "--leave-out", "megane"]) == 0
+    model = load_step_model(out)
+    assert "megane" not in model.info["cars"] and model.info["settings"]["seed"] == 4
+    assert "slipping_engine" in capsys.readouterr().err
+
+
+def test_the_command_checks_the_network_engine_with_its_ablation(capsys):
+    argv = ["ann", "check", "--engine", "ann-step", "--car", "civic", "--gearbox", "manual"]
+    _run([*argv, "--json"])
+    report = json.loads(capsys.readouterr().out)
+    assert {"acceleration_worst_pct", "ablation_acceleration_worst_pct"} <= set(report)
+    assert "replay_worst_speed_rms_m_s" in report
+    ablated = report["ablation_acceleration_worst_pct"]
+    assert ablated == "inf" or ablated > 5.0
+    (row,) = report["acceleration"]
+    assert row["car"] == "civic" and row["worst_pct"] < 5.0

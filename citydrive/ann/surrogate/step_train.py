@@ -47,6 +47,10 @@ class StepSettings:
     """Validation samples per training sample [-]."""
     hidden: int = 10
     """Neurons of each net's hidden layer."""
+    slipping_hidden: int = 14
+    """Neurons of the slipping phase's nets (the phase with the most within-step change)."""
+    slipping_samples: int = 10000
+    """Training samples of each slipping net [-]."""
     epochs: int = 100
     """Maximum Levenberg-Marquardt epochs per net."""
     scg_epochs: int = 300
@@ -99,15 +103,18 @@ def train_net(
 ) -> tuple[PhaseNet, dict]:
     """Train net `name` on a balanced sample of its steps; the net and its record."""
     rows, targets = net_rows(data, name)
+    slipping = name.startswith("slipping")
+    hidden = s.slipping_hidden if slipping else s.hidden
+    samples = s.slipping_samples if slipping else s.samples
     chosen = rows[
-        balanced_sample(data.regime[rows], round(s.samples * (1 + s.validation_share)), rng)
+        balanced_sample(data.regime[rows], round(samples * (1 + s.validation_share)), rng)
     ]
     x, y = data.inputs[chosen], targets[chosen][:, None]
     low, high = data.inputs[rows].min(axis=0), data.inputs[rows].max(axis=0)
     scaled = _scaled(x, low, high)
     cut = round(len(chosen) / (1 + s.validation_share))
     train, validation = TrainingData(scaled[:cut], y[:cut]), TrainingData(scaled[cut:], y[cut:])
-    network = FeedForwardNetwork((len(FEATURE_NAMES), s.hidden, 1), "linear", direct=True)
+    network = FeedForwardNetwork((len(FEATURE_NAMES), hidden, 1), "linear", direct=True)
     initial = linear_start(network, train, rng)
     linear_rms = float(np.sqrt(validation.mse(network, initial)))
     lm = train_levenberg_marquardt(

@@ -1,0 +1,65 @@
+"""The network engine's figures against the reference engine: the acceleration test with
+its networks and with every network's output at its training mean (the ablation), and
+lesson logs replayed open-loop through both engines."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
+from citydrive.ann.surrogate.check import compare_acceleration, compare_replay
+from citydrive.ann.surrogate.report import acceleration_json, replay_json
+from citydrive.ann.surrogate.step_engine import NetworkEngine
+from citydrive.ann.surrogate.step_model import StepModel
+from citydrive.cars import load_car
+from citydrive.cars.spec import CarSpec
+from citydrive.lesson.log import read_log
+
+BOXES = ("manual", "automatic")
+
+
+def _number(value: float) -> float | str:
+    """A figure for JSON: a target never reached is "inf" (infinitely off)."""
+    return value if math.isfinite(value) else "inf"
+
+
+def acceleration_rows(model: StepModel, cars: Sequence[CarSpec], boxes=BOXES, ablate=False):
+    """(gearbox, `AccelerationComparison`) for every car and gearbox."""
+    return [
+        (box, compare_acceleration(car, gearbox=box, engine=NetworkEngine(car, box, model, ablate)))
+        for box in boxes
+        for car in cars
+    ]
+
+
+def replay_rows(model: StepModel, logs: Sequence[Path]):
+    """(log name, `ReplayComparison`) for each lesson log."""
+    rows = []
+    for log in logs:
+        record = read_log(log)
+        car = load_car(record.header["car"])
+        box = record.header.get("lesson", {}).get("gearbox", "manual")
+        engine = NetworkEngine(car, box, model)
+        rows.append((Path(log).name, compare_replay(car, record.ticks, box, engine=engine)))
+    return rows
+
+
+def network_engine_report(
+    model: StepModel, cars: Sequence[CarSpec], logs: Sequence[Path], boxes=BOXES
+) -> tuple[dict, list, list, list]:
+    """The figures for machines, and the rows of the three tables (acceleration, ablation,
+    replays)."""
+    accel = acceleration_rows(model, cars, boxes)
+    ablation = acceleration_rows(model, cars, boxes, ablate=True)
+    replays = replay_rows(model, logs)
+    report = {
+        "acceleration_worst_pct": _number(max(r.worst for _, r in accel)),
+        "ablation_acceleration_worst_pct": _number(max(r.worst for _, r in ablation)),
+        "ablation_acceleration_best_pct": _number(min(r.worst for _, r in ablation)),
+        "replay_worst_speed_rms_m_s": max((r.speed_rms for _, r in replays), default=None),
+        "acceleration": acceleration_json(accel),
+        "ablation": acceleration_json(ablation),
+        "replays": replay_json(replays),
+    }
+    return report, accel, ablation, replays
