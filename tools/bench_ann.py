@@ -1,22 +1,28 @@
 """Benchmark: cost of one simulated 0.1 s step of the ANN engine against PhysicsEngine.
 
-    python tools/bench_ann.py [--batch 1000] [--repeat 5]
+    python tools/bench_ann.py [--batch 1000] [--repeat 5] [--json [--engine ann|ann-step]]
 
-Prints Markdown. Each figure is the best of `--repeat` runs. The ANN engine evaluates its
-network only on transient steps (clutch slipping, a gear change ending, an automatic's
-clutch closing), so its cost depends on the driving: the table gives three patterns and the
-share of transient steps in each, and the network's evaluation alone.
+Prints Markdown; with `--json`, one object with the cost of the engine `--engine` (default
+`ann`; `ann-step`: the network engine) and of PhysicsEngine measured side by side in one run
+[us per step and car]: one car (the manual Civic on the cruise pattern) and a batch of
+`--batch` mixed cars (`bench_engines`' batch). Each figure is the best of `--repeat` runs.
+The ANN engine evaluates its network only on transient steps (clutch slipping, a gear
+change ending, an automatic's clutch closing), so its cost depends on the driving: the table
+gives three patterns and the share of transient steps in each, and the network's evaluation
+alone.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import time
 
 import numpy as np
 from bench_engines import DT, batch_run_us, cruise_controls, single_car_us
 
 from citydrive.ann.surrogate.engine import AnnEngine
+from citydrive.ann.surrogate.step_engine import NetworkEngine
 from citydrive.cars import load_car, load_cars
 from citydrive.physics import Controls, PhysicsEngine
 from citydrive.physics.acceleration import acceleration_run
@@ -86,11 +92,31 @@ def network_us(engine: AnnEngine, repeat: int) -> float:
     return best * 1e6
 
 
+def side_by_side(engine: str, size: int, repeat: int) -> dict[str, float]:
+    """The issue's four cost figures of `engine` ("ann" or "ann-step") and PhysicsEngine."""
+    civic = load_car("civic")
+    fleet = [load_cars()[i % 6] for i in range(size)]
+    make = AnnEngine if engine == "ann" else NetworkEngine
+    controls = cruise_controls(2000)
+    return {
+        "engine": engine,
+        "one_car_us_ann": single_car_us(make(civic), controls, repeat),
+        "one_car_us_physics": single_car_us(PhysicsEngine(civic), controls, repeat),
+        f"batch{size}_us_per_car_ann": batch_run_us(make(fleet), size, 50, repeat)[0],
+        f"batch{size}_us_per_car_physics": batch_run_us(PhysicsEngine(fleet), size, 50, repeat)[0],
+    }
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--batch", type=int, default=1000)
     parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--json", action="store_true")
+    parser.add_argument("--engine", choices=("ann", "ann-step"), default="ann")
     args = parser.parse_args()
+    if args.json:
+        print(json.dumps(side_by_side(args.engine, args.batch, args.repeat), indent=2))
+        return
     civic = load_car("civic")
     fleet = [load_cars()[i % 6] for i in range(args.batch)]
     print(
