@@ -25,6 +25,7 @@ from citydrive.ann.surrogate.report import acceleration_table, replay_table
 from citydrive.ann.surrogate.step_check import acceleration_rows, network_engine_report
 from citydrive.ann.surrogate.step_model import STEP_WEIGHTS, load_step_model
 from citydrive.cars import load_cars
+from citydrive.cli.ann_engine_command import read_drive
 
 
 def leave_one_out(folder: Path) -> list[dict]:
@@ -58,7 +59,8 @@ def main() -> None:
         logs = sorted(folder.glob(f"{args.lesson}-*")) if args.logs else []
         if not logs:
             logs = [record_lesson(args.lesson, c.name, b, folder) for b in BOXES for c in cars]
-        report, accel, ablation, replays = network_engine_report(model, cars, logs)
+        drives = [read_drive(log) for log in logs]
+        report, accel, ablation, replays = network_engine_report(model, cars, drives)
     loo = leave_one_out(args.loo) if args.loo else []
     report["leave_one_out"] = loo
     report["leave_one_out_worst_100_pct"] = max(

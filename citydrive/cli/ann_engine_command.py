@@ -155,7 +155,8 @@ def run_check_step(args: argparse.Namespace, cars) -> int:
     boxes = ("manual", "automatic") if args.gearbox == "both" else (args.gearbox,)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        report, accel, ablation, replays = network_engine_report(model, cars, args.log, boxes)
+        drives = [read_drive(path) for path in args.log]
+        report, accel, ablation, replays = network_engine_report(model, cars, drives, boxes)
     worst, ablated = report["acceleration_worst_pct"], report["ablation_acceleration_best_pct"]
     missed = (
         worst == "inf"
@@ -230,3 +231,12 @@ def run_check(args: argparse.Namespace) -> int:
     if replays:
         print(replay_table(replays))
     return 1 if missed else 0
+
+
+def read_drive(path: Path):
+    """A lesson log as a recorded drive (name, car, gearbox, ticks) for `step_check`."""
+    from citydrive.lesson.log import read_log
+
+    record = read_log(path)
+    box = record.header.get("lesson", {}).get("gearbox", "manual")
+    return (Path(path).name, load_car(record.header["car"]), box, record.ticks)

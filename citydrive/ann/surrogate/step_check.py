@@ -1,20 +1,18 @@
 """The network engine's figures against the reference engine: the acceleration test with
 its networks and with every network's output at its training mean (the ablation), and
-lesson logs replayed open-loop through both engines."""
+recorded drives replayed open-loop through both engines. Plain data in (cars, tick
+dictionaries), as `check`: the caller reads the lesson logs."""
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
-from pathlib import Path
+from collections.abc import Mapping, Sequence
 
 from citydrive.ann.surrogate.check import compare_acceleration, compare_replay
 from citydrive.ann.surrogate.report import acceleration_json, replay_json
 from citydrive.ann.surrogate.step_engine import NetworkEngine
 from citydrive.ann.surrogate.step_model import StepModel
-from citydrive.cars import load_car
 from citydrive.cars.spec import CarSpec
-from citydrive.lesson.log import read_log
 
 BOXES = ("manual", "automatic")
 
@@ -33,26 +31,26 @@ def acceleration_rows(model: StepModel, cars: Sequence[CarSpec], boxes=BOXES, ab
     ]
 
 
-def replay_rows(model: StepModel, logs: Sequence[Path]):
-    """(log name, `ReplayComparison`) for each lesson log."""
-    rows = []
-    for log in logs:
-        record = read_log(log)
-        car = load_car(record.header["car"])
-        box = record.header.get("lesson", {}).get("gearbox", "manual")
-        engine = NetworkEngine(car, box, model)
-        rows.append((Path(log).name, compare_replay(car, record.ticks, box, engine=engine)))
-    return rows
+Drive = tuple[str, CarSpec, str, Sequence[Mapping]]
+"""A recorded drive: its name, car, gearbox and ticks (see `check.compare_replay`)."""
+
+
+def replay_rows(model: StepModel, drives: Sequence[Drive]):
+    """(name, `ReplayComparison`) for each recorded drive."""
+    return [
+        (name, compare_replay(car, ticks, box, engine=NetworkEngine(car, box, model)))
+        for name, car, box, ticks in drives
+    ]
 
 
 def network_engine_report(
-    model: StepModel, cars: Sequence[CarSpec], logs: Sequence[Path], boxes=BOXES
+    model: StepModel, cars: Sequence[CarSpec], drives: Sequence[Drive], boxes=BOXES
 ) -> tuple[dict, list, list, list]:
     """The figures for machines, and the rows of the three tables (acceleration, ablation,
     replays)."""
     accel = acceleration_rows(model, cars, boxes)
     ablation = acceleration_rows(model, cars, boxes, ablate=True)
-    replays = replay_rows(model, logs)
+    replays = replay_rows(model, drives)
     report = {
         "acceleration_worst_pct": _number(max(r.worst for _, r in accel)),
         "ablation_acceleration_worst_pct": _number(max(r.worst for _, r in ablation)),
