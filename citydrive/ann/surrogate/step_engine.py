@@ -7,11 +7,11 @@ engine speed change (the open and slipping phases' two nets are evaluated as one
 hidden layers side by side). Then discrete rules again: a locked clutch that would have to
 pass more than its capacity for the network's acceleration slips instead (the slipping net
 is evaluated), standstill hold, clutch lock, stall. The planar motion (yaw rate, side slip,
-the speed the turn takes) is closed-form (`kinematics`): a steady-state single-track model
-already matches the reference to the replay goal, and it has no driveline in it.
+the speed the turn takes) is closed-form (`kinematics`, as `AnnEngine`'s): a steady-state
+single-track model with no driveline in it, which `AnnEngine` replays the reference with.
 
 With `ablate=True` every network's output is replaced by its training mean (the ablation
-of `citydrive ann check`).
+of `citydrive ann check --engine ann-step`).
 """
 
 from __future__ import annotations
