@@ -12,7 +12,12 @@ import pytest
 
 from citydrive.ann.surrogate.model import CarRangeWarning, SurrogateFileError
 from citydrive.ann.surrogate.step_engine import NetworkEngine
-from citydrive.ann.surrogate.step_model import NET_NAMES, load_step_model, shipped_step_model
+from citydrive.ann.surrogate.step_model import (
+    NET_NAMES,
+    check_step_fingerprints,
+    load_step_model,
+    shipped_step_model,
+)
 from citydrive.ann.surrogate.step_train import StepSettings, train_step_model
 from citydrive.cars import load_car, load_cars
 from citydrive.cli import ann_command
@@ -152,3 +157,7 @@ def test_the_command_checks_the_network_engine_with_its_ablation(capsys):
     assert ablated == "inf" or ablated > 5.0
     (row,) = report["acceleration"]
     assert row["car"] == "civic" and row["worst_pct"] < 5.0
+
+
+def test_the_shipped_weights_match_this_physics_and_these_cars():
+    assert check_step_fingerprints(shipped_step_model(), "step.npz") == []

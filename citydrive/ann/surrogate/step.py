@@ -12,7 +12,7 @@ and the car's constants (`FEATURE_NAMES`); and the phase of the step (`phase_of`
 Everything is seen along the drive direction `sign` (+1 forward gears, -1 reverse; in
 neutral the sign of the speed), so one network serves forwards and backwards.
 
-What the networks yield (`OUTPUT_NAMES`): the step's mean acceleration along the drive
+What the networks yield: the step's mean acceleration along the drive
 direction per g, and where the clutch is not locked the engine speed change, each for the
 whole step: no closed-form driveline model stands behind them. After the networks
 (`clutch_holds`, `step_end`) only discrete rules: a locked clutch that cannot pass the
@@ -111,15 +111,10 @@ to the wheels per mass, J_e (x_g x_d / R_w)^2 eta / M [-]; the driveline efficie
 automatic gearbox: 0 or 1."""
 FEATURE_NAMES: tuple[str, ...] = VARYING_NAMES + CONSTANT_NAMES
 """The network's inputs, in order."""
-OUTPUT_NAMES: tuple[str, ...] = ("acceleration_per_g", "engine_change")
-"""What the networks yield for a step: the mean acceleration along the drive direction per
-g [-], and (where the clutch is not locked) the change of engine speed [rad/s]."""
 
 SLIP_INPUT_LIMIT = 400.0
 """The slip input is held within +- this: beyond it (a wrong gear at speed) the clutch
 slips at its capacity whatever the slip [rad/s]."""
-STANDSTILL_SPEED = 0.05
-"""Below this speed brakes and rolling hold like static friction, as in the reference [m/s]."""
 LOCK_SLIP = 2.0
 """A clutch that transmits and ends the step within this slip is locked [rad/s]."""
 
