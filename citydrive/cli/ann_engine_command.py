@@ -177,6 +177,10 @@ def run_check_step(args: argparse.Namespace, cars) -> int:
 
 def run_check(args: argparse.Namespace) -> int:
     """Compare the ANN engine with the reference; exit 1 if a goal is missed."""
+    import dataclasses
+
+    import numpy as np
+
     from citydrive.ann.surrogate.check import compare_acceleration, compare_replay
     from citydrive.ann.surrogate.engine import car_range_problems
     from citydrive.ann.surrogate.model import SHIPPED_WEIGHTS, check_fingerprints, load_model
@@ -202,6 +206,9 @@ def run_check(args: argparse.Namespace) -> int:
         ranges = {c.name: car_range_problems(model, car_params(c)) for c in cars}
         boxes = ("manual", "automatic") if args.gearbox == "both" else (args.gearbox,)
         accel = [(box, compare_acceleration(c, model, box)) for box in boxes for c in cars]
+        # the ablation: the network switched off (zero corrections to the estimate)
+        off = dataclasses.replace(model, weights=np.zeros_like(model.weights))
+        ablation = [(box, compare_acceleration(c, off, box)) for box in boxes for c in cars]
         replays = []
         for path in args.log:
             record = read_log(path)
@@ -217,7 +224,11 @@ def run_check(args: argparse.Namespace) -> int:
             "info": model.info,
             "fingerprint_problems": fingerprints,
             "range_problems": ranges,
+            "acceleration_worst_pct": max(r.worst for _, r in accel),
+            "ablation_acceleration_worst_pct": max(r.worst for _, r in ablation),
+            "replay_worst_speed_rms_m_s": max((r.speed_rms for _, r in replays), default=None),
             "acceleration": acceleration_json(accel),
+            "ablation": acceleration_json(ablation),
             "replays": replay_json(replays),
             "goals_met": not missed,
         }
@@ -228,6 +239,8 @@ def run_check(args: argparse.Namespace) -> int:
     for name, problems in ranges.items():
         print(f"{name}: " + ("inside the training range" if not problems else "; ".join(problems)))
     print(acceleration_table(accel))
+    print("\nwith the network switched off (the closed-form estimate alone):\n")
+    print(acceleration_table(ablation))
     if replays:
         print(replay_table(replays))
     return 1 if missed else 0

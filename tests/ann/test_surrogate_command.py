@@ -39,6 +39,9 @@ def test_check_reports_the_acceleration_figures_as_json(capsys):
     assert report["fingerprint_problems"] == [] and report["range_problems"] == {"civic": []}
     (row,) = report["acceleration"]
     assert row["car"] == "civic" and row["worst_pct"] <= 1.0
+    assert report["acceleration_worst_pct"] == row["worst_pct"]
+    assert report["ablation_acceleration_worst_pct"] >= 0.0
+    assert report["replay_worst_speed_rms_m_s"] is None
     assert report["goals_met"] is True
 
 
