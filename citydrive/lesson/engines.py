@@ -4,7 +4,7 @@ compute every step (`ann-step`)."""
 
 from __future__ import annotations
 
-from citydrive.ann import AnnEngine
+from citydrive.ann import AnnEngine, NetworkEngine
 from citydrive.cars.spec import CarSpec
 from citydrive.physics.paper import PaperEngine
 from citydrive.physics.reference import Gearbox, PhysicsEngine
@@ -27,7 +27,5 @@ def make_engine(name: str, car: CarSpec, gearbox: Gearbox = "manual") -> Engine:
     if name == "ann":
         return AnnEngine(car, gearbox=gearbox)
     if name == "ann-step":
-        from citydrive.ann.surrogate.step_engine import NetworkEngine
-
         return NetworkEngine(car, gearbox=gearbox)
     raise ValueError(f"engine: expected one of {', '.join(ENGINE_NAMES)}, got {name!r}")
