@@ -8,6 +8,7 @@ import sys
 from citydrive.cli import (
     accel_command,
     ann_command,
+    batch_command,
     cars_command,
     history_command,
     joystick_command,
@@ -29,6 +30,7 @@ def build_parser() -> argparse.ArgumentParser:
         cars_command,
         accel_command,
         lesson_command,
+        batch_command,
         ann_command,
         report_command,
         history_command,

@@ -53,11 +53,17 @@ def profile_names() -> list[str]:
     return sorted(p.stem for p in folder.glob("*.yaml"))
 
 
-def load_profile(name_or_path: str | Path) -> Profile:
-    """A shipped profile by name (``uk``), or a profile file by path."""
+def profile_path(name_or_path: str | Path) -> Path:
+    """The file of a shipped profile by name (``uk``), or the path given (``*.yaml``)."""
     path = Path(name_or_path)
     if path.suffix not in (".yaml", ".yml"):
         path = Path(str(resources.files("citydrive.rules") / "profiles" / f"{name_or_path}.yaml"))
+    return path
+
+
+def load_profile(name_or_path: str | Path) -> Profile:
+    """A shipped profile by name (``uk``), or a profile file by path."""
+    path = profile_path(name_or_path)
     if not path.is_file():
         raise ProfileFileError(
             f"{path}: expected a profile file (shipped: {', '.join(profile_names())})"
