@@ -1,9 +1,14 @@
 """The rule matrix: each misbehaviour demonstration against each rule, violation counts.
 
-    python tools/rule_matrix.py [--zoo] [--networks a,b,c] [--seed N] [--workers N] [--out DIR]
+    citydrive batch batches/rule-matrix.yaml --out OUT/city     # the lessons (any executor)
+    python tools/rule_matrix.py [--zoo] [--networks a,b,c] [--seed N] [--workers N] [--out OUT]
 
-Prints a Markdown table for BENCHMARKS.md; the diagonal should be 1 and the rest 0. A last
-row drives every shipped lesson carefully (no knob), which should give no violation.
+The artificial city's demonstrations (`citydrive.lesson.demonstrations`) and a careful drive
+of every shipped lesson are the batch file ``batches/rule-matrix.yaml`` (written from the
+demonstrations by ``--write-batch``); this tool runs it into ``OUT/city`` with
+`citydrive.batch` (the lessons already there are not run again) and reads the table from
+the batch's rows. It prints a Markdown table for BENCHMARKS.md; the diagonal should be 1 and
+the rest 0. A last row sums the careful lessons, which should give no violation.
 
 With ``--zoo`` every knob is also demonstrated on the zoo's networks (`citydrive.city.zoo`,
 all but the artificial city unless ``--networks`` names some): the careful lesson made on
@@ -12,8 +17,12 @@ for each knob (`citydrive.lesson.zoo_demonstrations`), and the same lesson is dr
 with the knob there. Where a network has no place for a knob with that seed, the next two
 seeds are tried; a knob placed on fewer than three networks is also tried on networks built
 from the same recipes with other seeds (``name/n2``: net seed 2). A second table has one row
-per knob and network, and a summary line. Every lesson runs in its own process (libsumo holds
-one simulation per process).
+per knob and network, and a summary line. These lessons are batches too (``OUT/zoo``).
+
+From the batches' folders it checks that every fault was shown live with the severity it was
+recorded with, that the rule book run again over each lesson's world log (``citydrive batch
+--rescore``, into ``OUT/rescored``) finds exactly what was recorded, and that no message
+names a network id.
 """
 
 from __future__ import annotations
@@ -21,25 +30,31 @@ from __future__ import annotations
 import argparse
 import hashlib
 import json
-import multiprocessing
-import os
 import sys
 import tempfile
 import time
-import traceback
 import xml.etree.ElementTree as ET
 from collections import Counter
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
+import yaml
+
+from citydrive.batch.executor import ProcessPool, default_workers
+from citydrive.batch.keys import lesson_key
+from citydrive.batch.rescore_work import rescore_tasks
+from citydrive.batch.runner import run_batch
+from citydrive.batch.spec import load_batch
+from citydrive.batch.store import RESULTS_NAME, ResultStore
+from citydrive.batch.tasks import SPOT, LessonTask, expand
 from citydrive.city.zoo import ZOO, build_network
 from citydrive.lesson.careful_run import CarefulRun
-from citydrive.lesson.catalogue import find_lesson, lesson_files
+from citydrive.lesson.catalogue import lesson_files
 from citydrive.lesson.demonstrations import DEMONSTRATIONS
 from citydrive.lesson.spec import spot_lesson
 from citydrive.lesson.zoo_demonstrations import FINDERS, KNOB_RULES, NoPlace, plan_demonstration
 from citydrive.rules.registry import RULE_CLASSES
 from citydrive.world import CityError, RoadGeometry
+from citydrive.world.set_pieces import set_piece_document
 
 DEFAULT_OUT = Path(tempfile.gettempdir()) / "citydrive-rule-matrix"
 ROUTE_LENGTH = 3000.0
@@ -52,32 +67,8 @@ NETWORKS_PER_KNOB = 3
 NET_SEEDS = (1, 2, 3)
 """Seeds of the zoo's network builds tried, in turn, for knobs short of networks."""
 RULES = list(RULE_CLASSES)
-
-
-def run_task(task: dict) -> dict:
-    """One lesson (in a worker process): the violations by rule and how it ended; never
-    raises."""
-    row = {**task, "counts": {}, "violations": [], "reason": "", "error": None}
-    started = time.perf_counter()
-    try:
-        from citydrive.lesson.loop import run_lesson
-
-        outcome = run_lesson(task["spec"], Path(task["out"]))
-        report = json.loads((Path(task["out"]) / "violations.json").read_text())
-        row["violations"] = [(v["rule"], v["t_start"], v["edge"]) for v in report["violations"]]
-        row["counts"] = dict(Counter(v["rule"] for v in report["violations"]))
-        row["reason"] = outcome.reason
-        row["shown_as_recorded"] = shown_as_recorded(Path(task["out"]), report["violations"])
-        row["messages_with_ids"] = messages_with_ids(task["spec"].network, report["violations"])
-        row["rescored_as_recorded"] = rescored_as_recorded(Path(task["out"]), report["violations"])
-    except Exception as error:
-        where = traceback.extract_tb(error.__traceback__)[-1]
-        row["error"] = (
-            f"{type(error).__name__}: {error} ({Path(where.filename).name}:{where.lineno})"
-        )
-    row["wall_s"] = time.perf_counter() - started
-    row.pop("spec")
-    return row
+BATCH_FILE = Path(__file__).resolve().parents[1] / "batches" / "rule-matrix.yaml"
+"""The artificial city's demonstrations and careful lessons as a batch file."""
 
 
 def shown_as_recorded(out: Path, violations: list[dict]) -> list[bool]:
@@ -130,41 +121,82 @@ def messages_with_ids(network: Path, violations: list[dict]) -> list[str]:
     return found
 
 
-def rescored_as_recorded(out: Path, violations: list[dict]) -> bool:
-    """True if the rule book run again over the lesson's world log finds exactly the
-    violations it recorded (rule, severity, start, end)."""
-    from citydrive.report import build_report
-
-    again = build_report(out, html=False, rescore_log=True).document["violations"]
-
-    def keys(found):
-        return [(v["rule"], v["severity"], v["t_start"], v["t_end"]) for v in found]
-
-    return keys(again) == keys(violations)
-
-
-RESCORED: list[bool] = []
-"""Every lesson of the runs: re-scored from its log as it was recorded?"""
+FOLDERS: list[Path] = []
+"""Every lesson folder of the runs, for the re-scoring check."""
 IDS: list[str] = []
 """Messages of the runs that name a network id."""
 SHOWN: list[bool] = []
 """Every fault of the runs: was it shown live with the severity recorded?"""
 
 
-def run_all(tasks: list[dict], workers: int, what: str = "lessons") -> list[dict]:
-    """Every task's row, in order, `workers` lessons at a time, one process each."""
+def batch_document() -> dict:
+    """`BATCH_FILE`'s content: one block per demonstration, then every shipped lesson
+    driven carefully."""
+    blocks = []
+    for demo in DEMONSTRATIONS:
+        block = {"lessons": [demo.lesson], "misbehave": [demo.knob], "duration_s": demo.duration}
+        if demo.traffic_vph is not None:
+            block["traffic_vph"] = demo.traffic_vph
+        if demo.set_pieces:
+            block["set_pieces"] = [set_piece_document(piece) for piece in demo.set_pieces]
+        blocks.append(block)
+    blocks.append({"lessons": list(lesson_files())})
+    return {"name": "Rule matrix: the artificial city", "blocks": blocks}
+
+
+def check_folders(out: Path, rows: list[dict]) -> None:
+    """Add the lessons of `rows` (run into `out`) to the checks: shown live as recorded,
+    messages naming a network id."""
+    for row in rows:
+        if row["error"]:
+            continue
+        folder = out / row["folder"]
+        violations = json.loads((folder / "violations.json").read_text())["violations"]
+        SHOWN.extend(shown_as_recorded(folder, violations))
+        IDS.extend(messages_with_ids(row["network_file"], violations))
+        FOLDERS.append(folder)
+
+
+def run_lessons(tasks: list[LessonTask], out: Path, workers: int, what: str) -> list[dict]:
+    """Every task's row, in the order of `tasks`: a batch into `out` (what is done there
+    already is not run again)."""
     if not tasks:
         return []
     print(f"  {len(tasks)} {what}", file=sys.stderr, flush=True)
-    context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1) as pool:
-        rows = list(pool.map(run_task, tasks))
-    for row in rows:
-        SHOWN.extend(row.get("shown_as_recorded", []))
-        IDS.extend(row.get("messages_with_ids", []))
-        if "rescored_as_recorded" in row:
-            RESCORED.append(row["rescored_as_recorded"])
+    run_batch(tasks, out, ProcessPool(workers), title=f"Rule matrix: {what}")
+    with ResultStore(out / RESULTS_NAME) as store:
+        by_key = {row["key"]: row for row in store.rows()}
+    rows = [by_key[task.key] for task in tasks]
+    check_folders(out, rows)
     return rows
+
+
+def spot_tasks(specs: list[tuple[str, object]], out: Path) -> list[LessonTask]:
+    """Batch tasks of lessons made on the spot: (network label, spec) each."""
+    return [
+        LessonTask(i, lesson_key(spec), SPOT, label.replace("/", "-"), spec, out)
+        for i, (label, spec) in enumerate(specs)
+    ]
+
+
+def rescored_as_recorded(out: Path, workers: int) -> list[bool]:
+    """Per lesson checked: does the rule book run again over its world log (a re-scoring
+    batch into `out`) find exactly the violations it recorded (rule, severity, start, end)?"""
+    tasks = rescore_tasks(FOLDERS, None, out)
+    run_batch(tasks, out, ProcessPool(workers), title="Rule matrix: re-scored")
+
+    def keys(found):
+        return sorted((v["rule"], v["severity"], v["t_start"], v["t_end"]) for v in found)
+
+    with ResultStore(out / RESULTS_NAME) as store:
+        rows = {row["source"]: row for row in store.rows()}
+    same = []
+    for folder in FOLDERS:
+        row = rows[str(folder.resolve())]
+        recorded = json.loads((folder / "violations.json").read_text())["violations"]
+        again = json.loads((out / row["folder"] / "violations.json").read_text())["violations"]
+        same.append(row["error"] is None and keys(again) == keys(recorded))
+    return same
 
 
 def cells(counts: dict) -> str:
@@ -172,22 +204,21 @@ def cells(counts: dict) -> str:
 
 
 def city_table(workers: int, out: Path) -> None:
-    """The artificial city's demonstrations and the careful shipped lessons."""
-    tasks = [
-        {"spec": demo.lesson_spec(), "out": str(out / "city" / f"demo{i}")}
-        for i, demo in enumerate(DEMONSTRATIONS)
-    ]
-    names = lesson_files()
-    tasks += [{"spec": find_lesson(n), "out": str(out / "city" / f"careful-{n}")} for n in names]
-    rows = run_all(tasks, workers, "artificial-city lessons")
+    """The artificial city's demonstrations and the careful shipped lessons (`BATCH_FILE`)."""
+    tasks = expand(load_batch(BATCH_FILE), out)
+    rows = run_lessons(tasks, out, workers, "artificial-city lessons")
+    demos = {(demo.lesson, demo.knob): demo for demo in DEMONSTRATIONS}
     print("| scenario | " + " | ".join(RULES) + " |")
     print("|---|" + "---|" * len(RULES))
-    for demo, row in zip(DEMONSTRATIONS, rows, strict=False):
-        print(f"| `{demo.knob}` ({demo.lesson}) | {cells(row['counts'])} |" + error(row))
-    careful = Counter()
-    for row in rows[len(DEMONSTRATIONS) :]:
-        careful.update(row["counts"])
-    print(f"| careful, all {len(names)} shipped lessons | {cells(careful)} |")
+    careful, lessons = Counter(), 0
+    for row in rows:
+        demo = demos.get((row["lesson"], row["misbehave"]))
+        if demo is None:
+            careful.update(row["rules"])
+            lessons += 1
+            continue
+        print(f"| `{demo.knob}` ({demo.lesson}) | {cells(row['rules'])} |" + error(row))
+    print(f"| careful, all {lessons} shipped lessons | {cells(careful)} |")
 
 
 def error(row: dict) -> str:
@@ -225,25 +256,24 @@ class Zoo:
         return added
 
     def drive_careful(self, pairs: list[tuple[str, int]]) -> None:
-        """Drive the careful lessons of (network label, seed) not yet driven."""
-        tasks = []
+        """Drive the careful lessons of (network label, seed) not yet driven (a batch into
+        ``OUT/zoo``)."""
+        wanted, specs = [], []
         for label, seed in dict.fromkeys(p for p in pairs if p not in self.careful):
             net = self.networks[label]
             length = route_length(net, seed)
             if length is None:
                 self.careful[label, seed] = (None, 0.0, "no route of 1 km or more")
                 continue
-            spec = spot_lesson(net, length, seed)
-            out = self.out / "careful" / f"{label.replace('/', '-')}-s{seed}"
-            tasks.append(
-                {"spec": spec, "out": str(out), "label": label, "seed": seed, "length": length}
-            )
-        for row in run_all(tasks, self.workers, "careful zoo lessons"):
-            key = (row["label"], row["seed"])
+            wanted.append((label, seed, length))
+            specs.append((label, spot_lesson(net, length, seed)))
+        batch = self.out / "zoo"
+        rows = run_lessons(spot_tasks(specs, batch), batch, self.workers, "careful zoo lessons")
+        for (label, seed, length), row in zip(wanted, rows, strict=True):
             if row["error"]:
-                self.careful[key] = (None, row["length"], f"careful run failed: {row['error']}")
+                self.careful[label, seed] = (None, length, f"careful run failed: {row['error']}")
             else:
-                self.careful[key] = (CarefulRun.read(Path(row["out"])), row["length"], "")
+                self.careful[label, seed] = (CarefulRun.read(batch / row["folder"]), length, "")
 
     def place(self, knob: str, label: str, seed: int):
         """(demonstration, route length) of `knob` on `label` with `seed`, or (None, why)."""
@@ -310,14 +340,14 @@ def placed(rows: dict, knob: str) -> int:
 def zoo_table(zoo: Zoo) -> None:
     """Plan, drive and print the zoo's demonstrations."""
     plans = plan_zoo(zoo)
-    tasks = []
+    specs = []
     for row in plans:
         if "demo" in row:
             demo = row["demo"]
-            name = f"{row['network'].replace('/', '-')}-s{row['seed']}-{row['knob']}"
             spec = demo.lesson_spec(zoo.networks[row["network"]], row["length"], row["seed"])
-            tasks.append({"spec": spec, "out": str(zoo.out / "demos" / name)})
-    results = iter(run_all(tasks, zoo.workers, "zoo demonstrations"))
+            specs.append((row["network"], spec))
+    batch = zoo.out / "zoo"
+    results = iter(run_lessons(spot_tasks(specs, batch), batch, zoo.workers, "zoo demonstrations"))
     print("| knob | network | seed | place | " + " | ".join(RULES) + " |")
     print("|---|---|---|---|" + "---|" * len(RULES))
     diagonal = demonstrated = off = 0
@@ -327,7 +357,7 @@ def zoo_table(zoo: Zoo) -> None:
             print(f"| `{row['knob']}` | {row['network']} | | {row['why']} |" + " |" * len(RULES))
             continue
         demo, result = row["demo"], next(results)
-        counts = result["counts"]
+        counts = result["rules"]
         demonstrated += 1
         hit = counts.get(demo.rule, 0) == 1 and not result["error"]
         diagonal += hit
@@ -350,9 +380,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--zoo", action="store_true", help="also demonstrate on the zoo")
     parser.add_argument("--networks", help="comma-separated zoo names (default: all but the city)")
     parser.add_argument("--seed", type=int, default=1, help="seed of the zoo lessons")
-    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--workers", type=int, default=default_workers())
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="networks and lessons")
+    parser.add_argument(
+        "--write-batch", action="store_true", help=f"write {BATCH_FILE.name} and stop"
+    )
     args = parser.parse_args(argv)
+    if args.write_batch:
+        header = "# Written by tools/rule_matrix.py --write-batch from the demonstrations.\n"
+        BATCH_FILE.write_text(header + yaml.safe_dump(batch_document(), sort_keys=False))
+        print(f"wrote {BATCH_FILE}")
+        return 0
     known = [recipe.name for recipe in ZOO]
     names = args.networks.split(",") if args.networks else known[1:]
     if unknown := set(names) - set(known):
@@ -361,12 +399,13 @@ def main(argv: list[str] | None = None) -> int:
     assert set(FINDERS) == set(KNOB_RULES), "every knob has a place finder"
     workers = max(1, args.workers)
     started = time.perf_counter()
-    city_table(workers, args.out)
+    city_table(workers, args.out / "city")
     if args.zoo:
         print()
         zoo_table(Zoo(names, args.seed, workers, args.out))
     print(f"\nshown live with the severity recorded: {sum(SHOWN)} of {len(SHOWN)} faults")
-    print(f"lessons re-scored from their log as recorded: {sum(RESCORED)} of {len(RESCORED)}")
+    rescored = rescored_as_recorded(args.out / "rescored", workers)
+    print(f"lessons re-scored from their log as recorded: {sum(rescored)} of {len(rescored)}")
     print(f"messages naming a network id: {len(IDS)}" + "".join(f"\n  {m}" for m in IDS[:10]))
     print(f"\n{time.perf_counter() - started:.0f} s with {workers} workers", file=sys.stderr)
     return 0

@@ -25,7 +25,7 @@ from citydrive.world import CityError, RoadGeometry
 ROUTE_SHARES = (1.0, 0.75, 0.5, 1 / 3, 1 / 6)
 """A lesson made on a network too small for its route drives the longest of these shares of
 it that the network has [-]."""
-FAULT_FIELDS = ("rule", "severity", "t_start", "x", "y", "edge")
+FAULT_FIELDS = ("rule", "severity", "t_start", "t_end", "x", "y", "edge")
 """What the results keep of each violation."""
 
 

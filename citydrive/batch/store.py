@@ -28,12 +28,13 @@ FAULT_COLUMNS = {
     "rule": "TEXT NOT NULL",
     "severity": "TEXT NOT NULL",
     "t_start": "REAL NOT NULL",
+    "t_end": "REAL NOT NULL",
     "x": "REAL",
     "y": "REAL",
     "edge": "TEXT",
 }
 """Columns of table `faults`: the lesson's key, the violation's number from 1, its rule,
-severity, start [s], place [m] and edge."""
+severity, start and end [s], place [m] and edge."""
 
 
 class ResultsError(RuntimeError):
@@ -102,9 +103,9 @@ class ResultStore:
             )
             for number, fault in enumerate(row.get("faults") or [], start=1):
                 self._db.execute(
-                    "INSERT INTO faults VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
+                    "INSERT INTO faults VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
                     (row["key"], number, fault["rule"], fault["severity"], fault["t_start"],
-                     fault.get("x"), fault.get("y"), fault.get("edge")),
+                     fault["t_end"], fault.get("x"), fault.get("y"), fault.get("edge")),
                 )  # fmt: skip
 
     def rows(self, kind: str | None = None) -> list[dict[str, Any]]:
