@@ -3,110 +3,54 @@
 
 Usage (from the repository root)::
 
+    citydrive batch batches/network-zoo.yaml --out OUT     # the lessons (any executor)
+    python tools/network_zoo.py --out OUT [--json FILE]     # the zoo's tables
+
     python tools/network_zoo.py [--networks a,b] [--seeds 1,2,3] [--route-km 3]
         [--duration S] [--net-seed N] [--turnarounds] [--workers N] [--out DIR] [--json FILE]
 
-Builds the zoo (`citydrive.city.zoo`) into ``OUT/networks``, then runs one headless lesson
-per network and seed: a route of ``--route-km`` (or the longest of 3/4, 1/2, 1/3, 1/6 of
-it that the network has), a Civic, 200 vehicles/h of traffic, driven to the end of the
-route (or for at most ``--duration`` seconds). ``--net-seed`` builds other networks from
-the same recipes. ``--turnarounds`` drives U-turn lessons instead: per seed, one of the
-network's turnarounds a Civic can make (drawn from the seed), with a road of at least
-`UTURN_ROAD` before and after it; it first prints how many turnarounds each network has
-and at how many a Civic fits. Each lesson runs in its own process (libsumo holds one simulation per
-process) and keeps its files in ``OUT/lessons/<network>-n<net seed>-s<seed>/``. Prints a
-Markdown table of the lessons, one of totals per network and a grand total; ``--json``
-writes every lesson's row.
+The zoo's lessons are the batch file ``batches/network-zoo.yaml`` (`citydrive.batch`): one
+headless lesson per zoo network (`citydrive.city.zoo`, built into ``OUT/networks``) and
+seed, a route of ``--route-km`` (or the longest of 3/4, 1/2, 1/3, 1/6 of it that the network
+has), a Civic, 200 vehicles/h of traffic, driven to the end of the route (or for at most
+``--duration`` seconds). This tool runs that batch into OUT — or the batch its flags give
+(``--net-seed`` builds other networks from the same recipes) — the lessons already there
+are not run again, so after ``citydrive batch`` it only reads the results. ``--turnarounds``
+drives U-turn lessons instead: per seed, one of the network's turnarounds a Civic can make
+(drawn from the seed), with a road of at least `UTURN_ROAD` before and after it; it first
+prints how many turnarounds each network has and at how many a Civic fits. Prints a Markdown
+table of the lessons, one of totals per network and a grand total; ``--json`` writes every
+lesson's row.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import multiprocessing
-import os
 import sys
 import tempfile
 import time
-import traceback
 import xml.etree.ElementTree as ET
-from collections import Counter
-from concurrent.futures import ProcessPoolExecutor, as_completed
-from concurrent.futures.process import BrokenProcessPool
 from dataclasses import replace
 from pathlib import Path
 
-from citydrive.city.zoo import ZOO, build_zoo
-from citydrive.world import CityError
+import numpy as np
+
+from citydrive.batch.executor import ProcessPool
+from citydrive.batch.keys import lesson_key
+from citydrive.batch.runner import run_batch
+from citydrive.batch.spec import load_batch, parse_batch
+from citydrive.batch.store import RESULTS_NAME, ResultStore
+from citydrive.batch.tasks import LessonTask, expand
+from citydrive.city.zoo import ZOO
+from citydrive.lesson.spec import spot_lesson
+from citydrive.world import CityError, RoadGeometry
 
 DEFAULT_OUT = Path(tempfile.gettempdir()) / "citydrive-zoo"
+BATCH_FILE = Path(__file__).resolve().parents[1] / "batches" / "network-zoo.yaml"
+"""The zoo's lessons as a batch file."""
 UTURN_ROAD = 40.0
 """A U-turn lesson has at least this much road before and after the turnaround [m]."""
-ROUTE_SHARES = (1.0, 0.75, 0.5, 1 / 3, 1 / 6)
-"""Route lengths tried, as shares of --route-km, until the network has one."""
-
-
-def run_one(task: dict) -> dict:
-    """One lesson (in a worker process): its row for the tables; never raises."""
-    row = empty_row(task)
-    started = time.perf_counter()
-    try:
-        import numpy as np
-
-        from citydrive.lesson.loop import run_lesson
-        from citydrive.lesson.spec import spot_lesson
-        from citydrive.world import RoadGeometry
-
-        net = Path(task["net"])
-        geometry = RoadGeometry.load(net)
-        rng = np.random.default_rng(task["seed"])
-        if task.get("turnarounds"):
-            edges = uturn_route(geometry, rng)
-            row["asked_m"] = geometry.route_length(edges)
-            spec = replace(spot_lesson(net, 0.0, task["seed"]), route_edges=edges)
-            spec = replace(spec, route_length=None)
-        else:
-            row["asked_m"] = route_length_on(geometry, task)
-            spec = spot_lesson(net, row["asked_m"], task["seed"])
-        out = Path(task["out_dir"])
-        started = time.perf_counter()
-        run_lesson(spec.with_overrides(duration=task["duration"]), out)
-        row["wall_s"] = time.perf_counter() - started
-        summary = json.loads((out / "summary.json").read_text(encoding="utf-8"))
-        violations = json.loads((out / "violations.json").read_text(encoding="utf-8"))
-        lesson = json.loads((out / "lesson.json").read_text(encoding="utf-8"))
-        row["route_m"] = geometry.route_length(lesson["route_edges"])
-        row.update(
-            distance_m=summary["distance_m"],
-            completed=summary["completed"],
-            reason=summary["reason"],
-            simulated_s=summary["simulated_seconds"],
-            faults=dict(Counter(v["rule"] for v in violations["violations"])),
-            severities=dict(Counter(v["severity"] for v in violations["violations"])),
-        )
-    except Exception as error:
-        row["wall_s"] = row["wall_s"] or time.perf_counter() - started
-        where = traceback.extract_tb(error.__traceback__)[-1]
-        row["error"] = (
-            f"{type(error).__name__}: {error} ({Path(where.filename).name}:{where.lineno})"
-        )
-    return row
-
-
-def route_length_on(geometry, task: dict) -> float:
-    """The longest of the `ROUTE_SHARES` of the task's route length the network has [m]:
-    the lesson draws the same route from the same length and seed."""
-    import numpy as np
-
-    for share in ROUTE_SHARES:
-        length = task["route_km"] * 1000.0 * share
-        try:
-            geometry.route_of_length(length, np.random.default_rng(task["seed"]))
-        except CityError as why:
-            no_route = why
-            continue
-        return length
-    raise no_route
 
 
 def uturn_places(geometry) -> tuple[list[tuple[str, str, str, str]], int]:
@@ -150,38 +94,39 @@ def uturn_route(geometry, rng) -> tuple[str, ...]:
     return places[int(rng.integers(len(places)))]
 
 
-def run_all(tasks: list[dict], workers: int) -> list[dict]:
-    """Every task's row, `workers` lessons at a time; a task whose worker died is rerun
-    alone, so one crash costs one row."""
-    rows, crashed = [], []
-    context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1) as pool:
-        futures = {pool.submit(run_one, task): task for task in tasks}
-        for future in as_completed(futures):
-            task = futures[future]
+def uturn_tasks(paths: dict[str, Path], seeds: list[int], duration, out: Path) -> list:
+    """One U-turn lesson per network and seed (`uturn_route`), as batch tasks."""
+    tasks = []
+    for name, path in paths.items():
+        geometry = RoadGeometry.load(path)
+        for seed in seeds:
             try:
-                rows.append(future.result())
-                how = ending(rows[-1])
-            except BrokenProcessPool:
-                crashed.append(task)
-                how = "worker died; to be run again alone"
-            done = f"{len(rows) + len(crashed)}/{len(tasks)}"
-            print(f"  {done} {task['network']} s{task['seed']}: {how}", file=sys.stderr, flush=True)
-    for task in crashed:
-        with ProcessPoolExecutor(1, mp_context=context, max_tasks_per_child=1) as pool:
-            try:
-                rows.append(pool.submit(run_one, task).result())
-            except BrokenProcessPool as error:
-                rows.append({**empty_row(task), "error": f"worker process died: {error}"})
+                edges = uturn_route(geometry, np.random.default_rng(seed))
+            except CityError as why:
+                print(f"  {name} s{seed}: {why}", file=sys.stderr)
+                continue
+            spec = replace(spot_lesson(path, 0.0, seed), route_edges=edges, route_length=None)
+            spec = spec.with_overrides(duration=duration)
+            tasks.append(LessonTask(len(tasks), lesson_key(spec), "uturn", name, spec, out))
+    return tasks
+
+
+def zoo_rows(out: Path, tasks: list) -> list[dict]:
+    """The rows of `tasks` from the batch's results, each with the route's length
+    (``route_m``, from its lesson.json) and its faults by rule (``faults``)."""
+    with ResultStore(out / RESULTS_NAME) as store:
+        by_key = {row["key"]: row for row in store.rows()}
+    rows, geometries = [], {}
+    for task in tasks:
+        row = dict(by_key[task.key], faults=by_key[task.key]["rules"], route_m=None)
+        lesson = out / row["folder"] / "lesson.json"
+        if row["error"] is None and lesson.is_file():
+            if row["network_file"] not in geometries:
+                geometries[row["network_file"]] = RoadGeometry.load(Path(row["network_file"]))
+            edges = json.loads(lesson.read_text(encoding="utf-8"))["route_edges"]
+            row["route_m"] = geometries[row["network_file"]].route_length(edges)
+        rows.append(row)
     return rows
-
-
-def empty_row(task: dict) -> dict:
-    """The row of a lesson that has not run (yet)."""
-    row = {**task, "distance_m": 0.0, "completed": False, "reason": "", "faults": {}}
-    row.update(severities={}, simulated_s=0.0, wall_s=0.0, asked_m=None, route_m=None)
-    row["error"] = None
-    return row
 
 
 def ending(row: dict) -> str:
@@ -302,8 +247,6 @@ def print_networks(paths: dict[str, Path]) -> None:
 
 def print_uturn_places(paths: dict[str, Path]) -> None:
     """How many turnarounds each network has and through how many a Civic's U-turn fits."""
-    from citydrive.world import RoadGeometry
-
     print("| network | turnarounds open to cars | U-turn routes a Civic fits |")
     print("|---|---|---|")
     for name, path in paths.items():
@@ -312,58 +255,65 @@ def print_uturn_places(paths: dict[str, Path]) -> None:
     print()
 
 
+def zoo_batch(args: argparse.Namespace):
+    """The shipped zoo batch file, or the batch the flags ask for."""
+    flags = ("networks", "seeds", "route_km", "duration", "net_seed")
+    if not any(getattr(args, flag) is not None for flag in flags):
+        return load_batch(BATCH_FILE)
+    names = args.networks.split(",") if args.networks else [recipe.name for recipe in ZOO]
+    document = {
+        "name": "Network zoo",
+        "networks": [f"zoo:{name}" for name in names],
+        "seeds": [int(seed) for seed in (args.seeds or "1,2,3").split(",")],
+        "route_km": args.route_km or 3.0,
+        "duration_s": args.duration,
+        "net_seed": args.net_seed or 1,
+    }
+    return parse_batch(document, Path("command line"))
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--networks", help="comma-separated zoo names (default: all)")
-    parser.add_argument("--seeds", default="1,2,3", help="comma-separated lesson seeds")
-    parser.add_argument("--route-km", type=float, default=3.0, help="route length [km]")
+    parser.add_argument("--seeds", help="comma-separated lesson seeds (default: 1,2,3)")
+    parser.add_argument("--route-km", type=float, help="route length [km] (default: 3)")
     parser.add_argument(
         "--duration", type=float, help="longest lesson [s] (default: to the end of the route)"
     )
-    parser.add_argument(
-        "--net-seed", type=int, default=1, help="seed the zoo's networks are built with"
-    )
+    parser.add_argument("--net-seed", type=int, help="seed the zoo's networks are built with")
     parser.add_argument(
         "--turnarounds", action="store_true", help="U-turn lessons instead of drawn routes"
     )
-    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
-    parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="networks and lessons")
+    parser.add_argument("--workers", type=int, help="lessons at once (default: the cores)")
+    parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="the batch's folder")
     parser.add_argument("--json", type=Path, help="write every lesson's row here")
     args = parser.parse_args(argv)
-    names = args.networks.split(",") if args.networks else None
-    seeds = [int(seed) for seed in args.seeds.split(",")]
-
+    out = args.out.resolve()
     started = time.perf_counter()
     try:
-        paths = build_zoo(args.out / "networks", names, seed=args.net_seed)
-    except CityError as error:
+        batch = zoo_batch(args)
+        tasks = expand(batch, out)
+    except (CityError, ValueError) as error:
         print(f"network_zoo: {error}", file=sys.stderr)
         return 2
+    paths = {task.network: task.spec.network for task in tasks}
     built = time.perf_counter() - started
-    print(f"zoo of {len(paths)} networks ready in {built:.1f} s in {args.out / 'networks'}\n")
+    print(f"zoo of {len(paths)} networks ready in {built:.1f} s in {out / 'networks'}\n")
     print_networks(paths)
     if args.turnarounds:
         print_uturn_places(paths)
+        seeds = sorted({task.spec.seed for task in tasks})
+        tasks = uturn_tasks(paths, seeds, batch.blocks[0].duration, out)
     sys.stdout.flush()
-    tasks = [
-        {
-            "network": name, "net": str(path), "seed": seed, "route_km": args.route_km,
-            "duration": args.duration, "turnarounds": args.turnarounds,
-            "out_dir": str(args.out / ("uturns" if args.turnarounds else "lessons")
-                           / f"{name}-n{args.net_seed}-s{seed}"),
-        }
-        for name, path in paths.items()
-        for seed in seeds
-    ]  # fmt: skip
     started = time.perf_counter()
-    rows = run_all(tasks, max(1, args.workers))
+    pool = ProcessPool(args.workers)
+    run = run_batch(tasks, out, pool, title="Network zoo")
     ran = time.perf_counter() - started
-    order = [recipe.name for recipe in ZOO if recipe.name in paths]
-    rows.sort(key=lambda row: (order.index(row["network"]), row["seed"]))
-    print_tables(rows, order)
+    rows = zoo_rows(out, tasks)
+    print_tables(rows, list(paths))
     print(
-        f"\n{len(rows)} lessons in {ran:.0f} s with {args.workers} workers; "
-        f"lesson files in {args.out / 'lessons'}"
+        f"\n{len(rows)} lessons ({run.ran} run now, {run.skipped} done before) in {ran:.0f} s "
+        f"with {pool.workers} workers; lesson files in {out / 'lessons'}, summary in {run.summary}"
     )
     if args.json:
         args.json.write_text(json.dumps(rows, indent=2), encoding="utf-8")

@@ -49,7 +49,7 @@ def _overview(rows: Sequence[dict[str, Any]]) -> str:
         ["faults", faults],
         ["faults per km", per_km(faults, km)],
     ]  # fmt: skip
-    return table(["", ""], [[escape(str(a)), escape(str(b))] for a, b in cells])
+    return table([], [[escape(str(a)), escape(str(b))] for a, b in cells])
 
 
 def _by_rule(rows: Sequence[dict[str, Any]]) -> str:
@@ -113,10 +113,11 @@ def _slowest(rows: Sequence[dict[str, Any]]) -> str:
     ordered = sorted(rows, key=lambda row: -row["wall_s"])[:SLOWEST]
     body = [
         [escape(row["lesson"]), escape(row["network"]), row["seed"], escape(row["car"] or ""),
-         f"{row['wall_s']:.1f}", f"{row['simulated_s']:.0f}", _link(row)]
+         escape(row["misbehave"]), f"{row['wall_s']:.1f}", f"{row['simulated_s']:.0f}",
+         _link(row)]
         for row in ordered
     ]  # fmt: skip
-    headers = ["lesson", "network", "seed", "car", "wall [s]", "simulated [s]", "folder"]
+    headers = ["lesson", "network", "seed", "car", "knobs", "wall [s]", "simulated [s]", "folder"]
     return table(headers, body)
 
 
