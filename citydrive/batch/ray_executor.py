@@ -1,5 +1,6 @@
 """The Ray executor: the same tasks on a Ray cluster, one core each, every task still in a
-fresh process of its own (forked on the Ray worker, `isolation.run_isolated`).
+fresh process of its own (forked on the Ray worker, `isolation.run_isolated`). The workers'
+fork servers are started first, one per CPU, so the lessons do not wait for them.
 
 ``address`` is a running cluster's address (``ray://HOST:10001`` or ``HOST:6379``), or
 ``local`` to start one on this machine with a core per worker; when Ray is already started
@@ -11,11 +12,12 @@ networks must be on a file system they share (the tasks name them by path).
 from __future__ import annotations
 
 import logging
+import time
 from collections.abc import Iterator, Sequence
 from typing import Any
 
 from citydrive.batch.executor import default_workers
-from citydrive.batch.isolation import Task, run_isolated
+from citydrive.batch.isolation import Task, run_isolated, warm_up
 from citydrive.batch.rows import empty_outcome
 
 LOCAL = "local"
@@ -47,6 +49,11 @@ class RayExecutor:
         self.workers = max(1, int(ray.cluster_resources().get("CPU", 1)))
         self._remote = ray.remote(num_cpus=1, max_retries=0)(run_isolated)
         self._pending: dict[Any, Task] = {}
+        started = time.perf_counter()
+        warm = ray.remote(num_cpus=1, max_retries=0)(warm_up)
+        ray.get([warm.remote() for _ in range(self.workers)])
+        self.start_s = time.perf_counter() - started
+        """How long the workers' fork servers took to start, before the first task [s]."""
 
     def run(self, tasks: Sequence[Task]) -> Iterator[dict[str, Any]]:
         """Each task's row as it finishes; a task Ray lost gives a row with Ray's error."""
