@@ -24,6 +24,8 @@ LOCAL = "local"
 """The address that starts a Ray cluster on this machine."""
 LOCAL_OBJECT_STORE = 256 * 1024 * 1024
 """Object store of a local cluster [bytes]: rows are small."""
+IN_FLIGHT = 2
+"""Tasks handed to Ray at once, per CPU of the cluster."""
 
 
 class RayExecutor:
@@ -56,10 +58,15 @@ class RayExecutor:
         """How long the workers' fork servers took to start, before the first task [s]."""
 
     def run(self, tasks: Sequence[Task]) -> Iterator[dict[str, Any]]:
-        """Each task's row as it finishes; a task Ray lost gives a row with Ray's error."""
+        """Each task's row as it finishes; a task Ray lost gives a row with Ray's error.
+        At most `IN_FLIGHT` tasks per CPU are handed to Ray at a time, so a batch of any
+        size costs Ray and the wait the same."""
         ray = self._ray
-        self._pending = {self._remote.remote(task): task for task in tasks}
-        while self._pending:
+        waiting = list(reversed(tasks))
+        while waiting or self._pending:
+            while waiting and len(self._pending) < IN_FLIGHT * self.workers:
+                task = waiting.pop()
+                self._pending[self._remote.remote(task)] = task
             done, _ = ray.wait(list(self._pending), num_returns=1)
             task = self._pending.pop(done[0])
             try:

@@ -37,7 +37,7 @@ FAULT_COLUMNS = {
 severity, start and end [s], place [m] and edge."""
 
 
-class ResultsError(RuntimeError):
+class ResultsError(ValueError):
     """The results file cannot be used (a newer layout, not a results file)."""
 
 
