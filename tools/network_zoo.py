@@ -121,10 +121,11 @@ def zoo_rows(out: Path, tasks: list) -> list[dict]:
         row = dict(by_key[task.key], faults=by_key[task.key]["rules"], route_m=None)
         lesson = out / row["folder"] / "lesson.json"
         if row["error"] is None and lesson.is_file():
-            if row["network_file"] not in geometries:
-                geometries[row["network_file"]] = RoadGeometry.load(Path(row["network_file"]))
+            net = out / row["network_file"]
+            if net not in geometries:
+                geometries[net] = RoadGeometry.load(net)
             edges = json.loads(lesson.read_text(encoding="utf-8"))["route_edges"]
-            row["route_m"] = geometries[row["network_file"]].route_length(edges)
+            row["route_m"] = geometries[net].route_length(edges)
         rows.append(row)
     return rows
 

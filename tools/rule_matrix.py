@@ -153,7 +153,7 @@ def check_folders(out: Path, rows: list[dict]) -> None:
         folder = out / row["folder"]
         violations = json.loads((folder / "violations.json").read_text())["violations"]
         SHOWN.extend(shown_as_recorded(folder, violations))
-        IDS.extend(messages_with_ids(row["network_file"], violations))
+        IDS.extend(messages_with_ids(out / row["network_file"], violations))
         FOLDERS.append(folder)
 
 

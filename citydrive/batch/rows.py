@@ -13,7 +13,7 @@ COLUMNS = {
     "lesson": ("TEXT NOT NULL", "the lesson's name, 'spot' for one made on a network"),
     "title": ("TEXT NOT NULL", "the lesson's title"),
     "network": ("TEXT NOT NULL", "the network's name"),
-    "network_file": ("TEXT NOT NULL", "the network file"),
+    "network_file": ("TEXT NOT NULL", "the network file (relative to OUT when inside it)"),
     "seed": ("INTEGER", "seed of SUMO, the traffic and every draw"),
     "car": ("TEXT", "car name"),
     "engine": ("TEXT", "engine"),

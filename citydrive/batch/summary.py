@@ -84,15 +84,15 @@ def _by_network(rows: Sequence[dict[str, Any]]) -> str:
     return table(headers, body)
 
 
-def _maps(rows: Sequence[dict[str, Any]], faults: Sequence[dict[str, Any]]) -> str:
+def _maps(rows: Sequence[dict[str, Any]], faults: Sequence[dict[str, Any]], out: Path) -> str:
     parts = []
-    files = {row["network"]: row["network_file"] for row in rows}
+    files = {row["network"]: out / row["network_file"] for row in rows}
     for network, file in files.items():
         mine = [f for f in faults if f["network"] == network]
-        geometry = load_geometry(file)
+        geometry = load_geometry(str(file))
         parts.append(f"<h3>{escape(network)}</h3>")
         if geometry is None:
-            parts.append(f"<p>The network {escape(file)} cannot be read: no map.</p>")
+            parts.append(f"<p>The network {escape(str(file))} cannot be read: no map.</p>")
         else:
             title = f"{network}: {len(mine)} faults; rings mark the places with the most"
             parts.append(image(network_fault_map(geometry, mine, title), title, enlarge=True))
@@ -134,9 +134,13 @@ def _failed(rows: Sequence[dict[str, Any]]) -> str:
 
 
 def render_summary(
-    rows: Sequence[dict[str, Any]], faults: Sequence[dict[str, Any]], title: str = "Batch"
+    rows: Sequence[dict[str, Any]],
+    faults: Sequence[dict[str, Any]],
+    out: Path,
+    title: str = "Batch",
 ) -> str:
-    """The summary page of a batch's `rows` and `faults` (`ResultStore.rows`, `.faults`)."""
+    """The summary page of the `rows` and `faults` (`ResultStore.rows`, `.faults`) of the
+    batch in folder `out`."""
     body = [
         f"<h1>{escape(title)}</h1>",
         _overview(rows),
@@ -148,7 +152,7 @@ def render_summary(
         '<p class="legend">severity: <span class="advice"></span>advice'
         '<span class="minor"></span>minor<span class="serious"></span>serious'
         '<span class="dangerous"></span>dangerous</p>',
-        _maps(rows, faults),
+        _maps(rows, faults, out),
         "<h2>The slowest lessons</h2>",
         _slowest(rows),
         "<h2>Lessons that failed to run</h2>",
@@ -163,8 +167,9 @@ def write_summary(
     faults: Sequence[dict[str, Any]],
     title: str = "Batch",
 ) -> Path:
-    """Write the summary page to `path` (through a rename: never half a file)."""
+    """Write the summary page to `path` in the batch's folder (through a rename: never half
+    a file)."""
     partial = path.with_name(f".{path.name}.{os.getpid()}.partial")
-    partial.write_text(render_summary(rows, faults, title), encoding="utf-8")
+    partial.write_text(render_summary(rows, faults, path.parent, title), encoding="utf-8")
     os.replace(partial, path)
     return path

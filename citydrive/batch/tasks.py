@@ -57,7 +57,7 @@ class LessonTask:
             "lesson": self.lesson,
             "title": spec.name,
             "network": self.network,
-            "network_file": str(spec.network),
+            "network_file": str(_inside(spec.network, self.out)),
             "seed": spec.seed,
             "car": spec.car,
             "engine": spec.engine,
@@ -113,6 +113,15 @@ def _sources(block: BatchBlock, out: Path) -> list[tuple[str, str, LessonSpec]]:
             path, label = Path(network), network_name(Path(network))
         found.append((SPOT, label, spot_lesson(path, block.route_km * 1000.0)))
     return found
+
+
+def _inside(path: Path, out: Path) -> Path:
+    """`path` relative to the batch's folder when it lies in it (a zoo network built there),
+    so the rows do not depend on where the folder is; else as it is."""
+    try:
+        return path.relative_to(out)
+    except ValueError:
+        return path
 
 
 def network_name(path: Path) -> str:

@@ -126,6 +126,10 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError("--workers is for the local pool: Ray runs a lesson per CPU")
     out = args.out.resolve()
     if args.rescore is not None:
+        given = [f"--{flag}" for flag in AXIS_FLAGS if getattr(args, flag) is not None]
+        if args.batch_file is not None or given:
+            what = ", ".join(given or [str(args.batch_file)])
+            raise ValueError(f"--rescore judges recorded lessons again: {what} cannot go with it")
         tasks, title = rescore_tasks(args.rescore, args.profile, out), "Re-scored lessons"
     else:
         batch = batch_from_args(args)
