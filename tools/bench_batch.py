@@ -13,8 +13,15 @@ into a fresh folder, `--repeat` times, and reports per run:
   starting its process to having its row, less the lesson's own time) and as the whole
   batch shows it (wall time x workers / lessons - the mean lesson time: scheduling, the
   results file and the progress line too);
+- CPU time: a lesson's process, the batch's own process (scheduling, the results file, the
+  summary page) per lesson, and Ray's own processes during the batch [s];
 - the peak memory of a lesson's process and the memory of the fork server and of each Ray
   worker [MiB].
+
+Once: how long a fresh interpreter takes to import the lesson code (what a pool that
+spawned each lesson afresh would pay per lesson, instead of the fork server's fork), and how
+many rows a second the results file takes (each its own transaction, as a batch writes
+them).
 
 The machine may be shared with other work: its load average is reported beside each run.
 """
@@ -24,7 +31,9 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -37,24 +46,50 @@ from citydrive.batch.spec import parse_batch
 from citydrive.batch.store import RESULTS_NAME, ResultStore
 from citydrive.batch.tasks import expand
 
+RAY_PROCESSES = ("/ray/", "ray::")
+"""Command-line marks of Ray's own processes: its daemons and its workers (the lessons run
+in processes forked from the workers' fork servers, which carry neither)."""
 
-def rss_mib(pattern: str) -> list[float]:
-    """Resident memory of this user's processes whose command line holds `pattern` [MiB]
-    (Linux /proc)."""
+
+def processes(patterns: tuple[str, ...]) -> list[Path]:
+    """The /proc folders of the processes whose command line holds one of `patterns`."""
     found = []
     for entry in Path("/proc").iterdir():
         if not entry.name.isdigit():
             continue
         try:
             command = (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode()
-            if pattern not in command:
-                continue
+        except OSError:
+            continue
+        if any(pattern in command for pattern in patterns):
+            found.append(entry)
+    return found
+
+
+def rss_mib(pattern: str) -> list[float]:
+    """Resident memory of the processes whose command line holds `pattern` [MiB] (Linux)."""
+    found = []
+    for entry in processes((pattern,)):
+        try:
             for line in (entry / "status").read_text().splitlines():
                 if line.startswith("VmRSS:"):
                     found.append(int(line.split()[1]) / 1024.0)
         except OSError:
             continue
     return found
+
+
+def cpu_seconds(patterns: tuple[str, ...]) -> float:
+    """CPU time the processes matching `patterns` have used so far [s] (Linux)."""
+    ticks = os.sysconf("SC_CLK_TCK")
+    total = 0.0
+    for entry in processes(patterns):
+        try:
+            fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        total += (int(fields[11]) + int(fields[12])) / ticks
+    return total
 
 
 class Quiet:
@@ -85,16 +120,21 @@ def one_run(name: str, lessons: int, duration: float, make_executor) -> dict:
         executor.start_s = warm_up()  # as Ray's workers are, before the first lesson
     ready = time.perf_counter()
     memory: dict[str, list[float]] = {}
+    ray_cpu = cpu_seconds(RAY_PROCESSES)
+    driver = resource.getrusage(resource.RUSAGE_SELF)
     original_close = executor.close
 
     def close() -> None:
         memory["forkserver_mib"] = rss_mib("multiprocessing.forkserver")
         memory["ray_worker_mib"] = rss_mib("ray::")
+        memory["ray_cpu_s"] = [cpu_seconds(RAY_PROCESSES) - ray_cpu]
         original_close()
 
     executor.close = close
     run = run_batch(tasks, out, executor, progress=Quiet())
     wall = time.perf_counter() - ready
+    after = resource.getrusage(resource.RUSAGE_SELF)
+    driver_cpu = after.ru_utime + after.ru_stime - driver.ru_utime - driver.ru_stime
     with ResultStore(out / RESULTS_NAME) as store:
         rows = store.rows()
     assert run.failed == 0 and len(rows) == lessons, [r["error"] for r in rows]
@@ -115,16 +155,43 @@ def one_run(name: str, lessons: int, duration: float, make_executor) -> dict:
             "max": round(overheads[-1], 3),
         },
         "batch_overhead_per_lesson_s": round(wall * executor.workers / lessons - lesson_s, 3),
+        "mean_lesson_cpu_s": round(statistics.fmean(r["cpu_s"] for r in rows), 3),
+        "driver_cpu_per_lesson_s": round(driver_cpu / lessons, 3),
         "lesson_peak_rss_mib": round(max(r["max_rss_mb"] for r in rows), 1),
         "forkserver_rss_mib": [round(m, 1) for m in memory["forkserver_mib"]],
         "ray_worker_rss_mib": [round(m, 1) for m in memory["ray_worker_mib"]],
+        "ray_cpu_s_during_batch": round(memory["ray_cpu_s"][0], 2),
     }
+
+
+def import_seconds() -> float:
+    """Wall time of a fresh interpreter importing the lesson code [s]."""
+    code = "import citydrive.batch.lesson_work, citydrive.batch.rescore_work"
+    started = time.perf_counter()
+    subprocess.run([sys.executable, "-c", code], check=True)
+    return time.perf_counter() - started
+
+
+def store_rows_per_second(rows: int = 500) -> float:
+    """Rows a second the results file keeps, one transaction each [1/s]."""
+    fault = {"rule": "speeding", "severity": "minor", "t_start": 1.0, "t_end": 2.0, "x": 0.0,
+             "y": 0.0, "edge": "e"}  # fmt: skip
+    with tempfile.TemporaryDirectory() as folder, ResultStore(Path(folder) / "r.sqlite") as store:
+        started = time.perf_counter()
+        for i in range(rows):
+            row = {"key": f"k{i}", "position": i, "kind": "lesson", "lesson": "l", "title": "t",
+                   "network": "n", "network_file": "n.net.xml", "misbehave": "", "folder": "f",
+                   "distance_m": 1.0, "simulated_s": 1.0, "reason": "", "violations": 2,
+                   "rules": {"speeding": 2}, "faults": [fault, fault], "verdict": "passed",
+                   "wall_s": 1.0, "overhead_s": 0.1}  # fmt: skip
+            store.put(row)
+        return rows / (time.perf_counter() - started)
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--lessons", type=int, default=8)
-    parser.add_argument("--duration", type=float, default=30.0, help="each lesson [s]")
+    parser.add_argument("--duration", type=float, default=120.0, help="each lesson [s]")
     parser.add_argument("--repeat", type=int, default=2)
     parser.add_argument("--no-ray", action="store_true", help="the local pool only")
     parser.add_argument("--json", action="store_true", help="print the figures as JSON")
@@ -156,7 +223,13 @@ def main(argv: list[str] | None = None) -> int:
                 mine["ray-local-2"]["lessons_per_hour"] / mine["pool-2"]["lessons_per_hour"]
             )
             mine["ray-local-2"]["throughput_vs_pool_2"] = round(ray_vs_pool, 3)
-    report = {"cores": os.cpu_count(), "duration_s": args.duration, "runs": runs}
+    report = {
+        "cores": os.cpu_count(),
+        "duration_s": args.duration,
+        "fresh_import_s": round(import_seconds(), 2),
+        "results_rows_per_s": round(store_rows_per_second()),
+        "runs": runs,
+    }
     if args.json:
         print(json.dumps(report, indent=2))
     else:

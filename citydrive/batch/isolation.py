@@ -78,12 +78,15 @@ def _die_with_parent() -> None:
 
 
 def _child(connection: Connection, task: Task) -> None:
-    """The task's process: run it, send back its outcome and peak memory, and leave at once
-    (the task's files are closed; tearing down the interpreter would only cost time)."""
+    """The task's process: run it, send back its outcome, peak memory and CPU time, and
+    leave at once (its files are closed; tearing the interpreter down would only cost
+    time)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     _die_with_parent()
     row = task.execute()
-    row["max_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    row["max_rss_mb"] = usage.ru_maxrss / 1024.0
+    row["cpu_s"] = usage.ru_utime + usage.ru_stime
     connection.send(row)
     connection.close()
     sys.stdout.flush()
@@ -120,7 +123,7 @@ class Running:
         if row is None:
             code = self.process.exitcode
             row = empty_outcome(f"the task's process died (exit code {code})")
-            row.update(wall_s=elapsed, max_rss_mb=None)
+            row.update(wall_s=elapsed, max_rss_mb=None, cpu_s=None)
         self._receive.close()
         row["overhead_s"] = max(0.0, elapsed - row["wall_s"])
         return {**self.task.fields(), **row}

@@ -73,7 +73,7 @@ class RayExecutor:
                 yield ray.get(done[0])
             except ray.exceptions.RayError as error:
                 row = empty_outcome(f"the Ray task failed: {' '.join(str(error).split())}")
-                yield {**task.fields(), **row, "overhead_s": 0.0, "max_rss_mb": None}
+                yield {**task.fields(), **row, "overhead_s": 0.0, "max_rss_mb": None, "cpu_s": None}
 
     def close(self) -> None:
         """Cancel the tasks still running; shut Ray down if this executor started it."""

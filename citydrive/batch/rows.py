@@ -35,9 +35,10 @@ COLUMNS = {
     "wall_s": ("REAL NOT NULL", "wall time of the lesson itself [s]"),
     "overhead_s": ("REAL NOT NULL", "the executor's own time for it: start, result [s]"),
     "max_rss_mb": ("REAL", "peak memory of the lesson's process [MiB]"),
+    "cpu_s": ("REAL", "CPU time of the lesson's process [s]"),
 }
 """Column -> (SQLite type, what it holds)."""
-MEASURED = ("wall_s", "overhead_s", "max_rss_mb")
+MEASURED = ("wall_s", "overhead_s", "max_rss_mb", "cpu_s")
 """Columns that are measurements, not results: they differ from run to run."""
 
 
