@@ -166,7 +166,7 @@ def count_rows(path: Path) -> int:
 def test_ctrl_c_keeps_the_finished_rows_and_a_rerun_completes_the_rest(tmp_path):
     out = tmp_path / "out"
     command = [sys.executable, "-m", "citydrive.cli.main", "batch", "--out", str(out),
-               "--lessons", "first-drive", "--seeds", "1,2,3", "--duration", "8",
+               "--lessons", "first-drive", "--seeds", "1,2,3,4", "--duration", "8",
                "--workers", "1"]  # fmt: skip
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)}
     batch = subprocess.Popen(command, cwd=REPO, env=env, stderr=subprocess.PIPE, text=True)
@@ -179,9 +179,9 @@ def test_ctrl_c_keeps_the_finished_rows_and_a_rerun_completes_the_rest(tmp_path)
     assert batch.returncode == 130, err
     assert "stopped by Ctrl-C" in err
     kept = results(out)
-    assert 1 <= len(kept) <= 2 and all(r["error"] is None for r in kept)
+    assert 1 <= len(kept) < 4 and all(r["error"] is None for r in kept)
     assert (out / "summary.html").is_file()
     again = subprocess.run(command, cwd=REPO, env=env, capture_output=True, text=True, timeout=240)
     assert again.returncode == 0, again.stderr
-    assert f"{3 - len(kept)} run (0 failed), {len(kept)} already done" in again.stdout
-    assert [r["seed"] for r in results(out)] == [1, 2, 3]
+    assert f"{4 - len(kept)} run (0 failed), {len(kept)} already done" in again.stdout
+    assert [r["seed"] for r in results(out)] == [1, 2, 3, 4]
