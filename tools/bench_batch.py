@@ -13,8 +13,9 @@ into a fresh folder, `--repeat` times, and reports per run:
   starting its process to having its row, less the lesson's own time) and as the whole
   batch shows it (wall time x workers / lessons - the mean lesson time: scheduling, the
   results file and the progress line too);
-- CPU time: a lesson's process, the batch's own process (scheduling, the results file, the
-  summary page) per lesson, and Ray's own processes during the batch [s];
+- CPU time: a lesson's process, the batch's own process per lesson (scheduling, the
+  results file, the progress; the summary page, written once at the end, apart), and Ray's
+  own processes during the batch [s];
 - the peak memory of a lesson's process and the memory of the fork server and of each Ray
   worker [MiB].
 
@@ -44,6 +45,7 @@ from citydrive.batch.isolation import warm_up
 from citydrive.batch.runner import run_batch
 from citydrive.batch.spec import parse_batch
 from citydrive.batch.store import RESULTS_NAME, ResultStore
+from citydrive.batch.summary import write_summary
 from citydrive.batch.tasks import expand
 
 RAY_PROCESSES = ("/ray/", "ray::")
@@ -137,6 +139,11 @@ def one_run(name: str, lessons: int, duration: float, make_executor) -> dict:
     driver_cpu = after.ru_utime + after.ru_stime - driver.ru_utime - driver.ru_stime
     with ResultStore(out / RESULTS_NAME) as store:
         rows = store.rows()
+        faults = store.faults()
+    page = resource.getrusage(resource.RUSAGE_SELF)
+    write_summary(run.summary, rows, faults)  # again, to take its cost out of the driver's
+    done = resource.getrusage(resource.RUSAGE_SELF)
+    summary_cpu = done.ru_utime + done.ru_stime - page.ru_utime - page.ru_stime
     assert run.failed == 0 and len(rows) == lessons, [r["error"] for r in rows]
     lesson_s = statistics.fmean(r["wall_s"] for r in rows)
     overheads = sorted(r["overhead_s"] for r in rows)
@@ -156,7 +163,8 @@ def one_run(name: str, lessons: int, duration: float, make_executor) -> dict:
         },
         "batch_overhead_per_lesson_s": round(wall * executor.workers / lessons - lesson_s, 3),
         "mean_lesson_cpu_s": round(statistics.fmean(r["cpu_s"] for r in rows), 3),
-        "driver_cpu_per_lesson_s": round(driver_cpu / lessons, 3),
+        "driver_cpu_per_lesson_s": round((driver_cpu - summary_cpu) / lessons, 4),
+        "summary_page_cpu_s": round(summary_cpu, 3),
         "lesson_peak_rss_mib": round(max(r["max_rss_mb"] for r in rows), 1),
         "forkserver_rss_mib": [round(m, 1) for m in memory["forkserver_mib"]],
         "ray_worker_rss_mib": [round(m, 1) for m in memory["ray_worker_mib"]],
