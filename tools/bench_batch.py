@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Throughput, executor overhead and memory of `citydrive batch`.
 
-    python tools/bench_batch.py [--lessons 8] [--duration 30] [--repeat 2] [--no-ray] [--json]
+    python tools/bench_batch.py [--lessons 8] [--duration 120] [--repeat 2] [--no-ray] [--json]
 
 Runs the same batch (the first-drive lesson with seeds 1..N, each `--duration` simulated
 seconds) with 1 local worker, 2 local workers and on a local Ray cluster of 2 CPUs, each
@@ -45,7 +45,6 @@ from citydrive.batch.isolation import warm_up
 from citydrive.batch.runner import run_batch
 from citydrive.batch.spec import parse_batch
 from citydrive.batch.store import RESULTS_NAME, ResultStore
-from citydrive.batch.summary import write_summary
 from citydrive.batch.tasks import expand
 
 RAY_PROCESSES = ("/ray/", "ray::")
@@ -130,20 +129,18 @@ def one_run(name: str, lessons: int, duration: float, make_executor) -> dict:
         memory["forkserver_mib"] = rss_mib("multiprocessing.forkserver")
         memory["ray_worker_mib"] = rss_mib("ray::")
         memory["ray_cpu_s"] = [cpu_seconds(RAY_PROCESSES) - ray_cpu]
+        closing = resource.getrusage(resource.RUSAGE_SELF)
+        memory["driver_cpu_s"] = [closing.ru_utime + closing.ru_stime]
         original_close()
 
     executor.close = close
     run = run_batch(tasks, out, executor, progress=Quiet())
     wall = time.perf_counter() - ready
     after = resource.getrusage(resource.RUSAGE_SELF)
-    driver_cpu = after.ru_utime + after.ru_stime - driver.ru_utime - driver.ru_stime
+    driver_cpu = memory["driver_cpu_s"][0] - driver.ru_utime - driver.ru_stime
+    summary_cpu = after.ru_utime + after.ru_stime - memory["driver_cpu_s"][0]
     with ResultStore(out / RESULTS_NAME) as store:
         rows = store.rows()
-        faults = store.faults()
-    page = resource.getrusage(resource.RUSAGE_SELF)
-    write_summary(run.summary, rows, faults)  # again, to take its cost out of the driver's
-    done = resource.getrusage(resource.RUSAGE_SELF)
-    summary_cpu = done.ru_utime + done.ru_stime - page.ru_utime - page.ru_stime
     assert run.failed == 0 and len(rows) == lessons, [r["error"] for r in rows]
     lesson_s = statistics.fmean(r["wall_s"] for r in rows)
     overheads = sorted(r["overhead_s"] for r in rows)
@@ -163,7 +160,7 @@ def one_run(name: str, lessons: int, duration: float, make_executor) -> dict:
         },
         "batch_overhead_per_lesson_s": round(wall * executor.workers / lessons - lesson_s, 3),
         "mean_lesson_cpu_s": round(statistics.fmean(r["cpu_s"] for r in rows), 3),
-        "driver_cpu_per_lesson_s": round((driver_cpu - summary_cpu) / lessons, 4),
+        "driver_cpu_per_lesson_s": round(driver_cpu / lessons, 4),
         "summary_page_cpu_s": round(summary_cpu, 3),
         "lesson_peak_rss_mib": round(max(r["max_rss_mb"] for r in rows), 1),
         "forkserver_rss_mib": [round(m, 1) for m in memory["forkserver_mib"]],
