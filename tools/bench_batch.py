@@ -33,6 +33,7 @@ import argparse
 import json
 import os
 import resource
+import shutil
 import statistics
 import subprocess
 import sys
@@ -141,6 +142,7 @@ def one_run(name: str, lessons: int, duration: float, make_executor) -> dict:
     summary_cpu = after.ru_utime + after.ru_stime - memory["driver_cpu_s"][0]
     with ResultStore(out / RESULTS_NAME) as store:
         rows = store.rows()
+    shutil.rmtree(out)
     assert run.failed == 0 and len(rows) == lessons, [r["error"] for r in rows]
     lesson_s = statistics.fmean(r["wall_s"] for r in rows)
     overheads = sorted(r["overhead_s"] for r in rows)
