@@ -13,7 +13,14 @@ from typing import Any
 from citydrive.batch.executor import ProcessPool, default_workers
 from citydrive.batch.rescore_work import rescore_tasks
 from citydrive.batch.runner import run_batch
-from citydrive.batch.spec import NO_KNOB, BatchBlock, BatchSpec, load_batch, parse_batch
+from citydrive.batch.spec import (
+    NO_KNOB,
+    BatchBlock,
+    BatchFileError,
+    BatchSpec,
+    load_batch,
+    parse_batch,
+)
 from citydrive.batch.tasks import expand
 from citydrive.cli.arguments import positive_int, positive_number
 from citydrive.rules.profile import profile_names
@@ -22,6 +29,8 @@ AXIS_FLAGS = ("lessons", "networks", "seeds", "cars", "engines", "gearboxes", "m
 """Flags that give a batch's axes (instead of a batch file)."""
 KNOB_JOIN = "+"
 """Joins the knobs of one --misbehave variant."""
+COMMAND_LINE = "command line"
+"""Where the flags' batch comes from, in its errors before they are named by flag."""
 INTERRUPTED = 130
 """Exit status after Ctrl-C (128 + SIGINT)."""
 
@@ -112,7 +121,11 @@ def batch_from_args(args: argparse.Namespace) -> BatchSpec:
     if args.misbehave is not None:
         document["misbehave"] = [variant.split(KNOB_JOIN) for variant in args.misbehave]
         document["misbehave"] = [NO_KNOB if v == [NO_KNOB] else v for v in document["misbehave"]]
-    return parse_batch({"name": "Batch", **document, **settings}, Path("command line"))
+    try:
+        return parse_batch({"name": "Batch", **document, **settings}, Path(COMMAND_LINE))
+    except BatchFileError as error:
+        flag = "--duration" if error.key == "duration_s" else f"--{error.key.replace('_', '-')}"
+        raise ValueError(str(error).replace(f"{COMMAND_LINE}: key '{error.key}'", flag)) from None
 
 
 def _with(block: BatchBlock, settings: dict[str, Any]) -> BatchBlock:

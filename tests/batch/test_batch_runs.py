@@ -145,6 +145,9 @@ def test_rescoring_under_the_lessons_own_profile_finds_what_they_recorded(one_wo
 def test_the_command_line_runs_a_batch_from_flags_and_refuses_a_bad_file(tmp_path, capsys):
     assert main(["batch", "--out", str(tmp_path / "bad"), str(tmp_path / "none.yaml")]) == 2
     assert "expected an existing batch file" in capsys.readouterr().err
+    assert main(["batch", "--out", str(tmp_path / "bad"), "--lessons", "first-drive",
+                 "--misbehave", "fly"]) == 2  # fmt: skip
+    assert "error: --misbehave: expected one of speeding" in capsys.readouterr().err
     code = main(["batch", "--out", str(tmp_path / "ok"), "--lessons", "first-drive",
                  "--seeds", "3", "--duration", "5", "--workers", "1"])  # fmt: skip
     assert code == 0
