@@ -5,7 +5,8 @@
 
 Runs the same batch (the first-drive lesson with seeds 1..N, each `--duration` simulated
 seconds) with 1 local worker, 2 local workers and on a local Ray cluster of 2 CPUs, each
-into a fresh folder, `--repeat` times, and reports per run:
+into a fresh folder, `--repeat` times (each time beginning with the next executor), and
+reports per run:
 
 - lessons per hour and the speed-up over 1 worker (the batch's wall time, without the
   executor's start — Ray's, and the fork servers' — which is given apart);
@@ -210,7 +211,8 @@ def main(argv: list[str] | None = None) -> int:
         executors.append(("ray-local-2", lambda: RayExecutor("local")))
     runs = []
     for repeat in range(args.repeat):
-        for name, make in executors:
+        # Each repeat starts with another executor: the machine's load drifts.
+        for name, make in executors[repeat % 3 :] + executors[: repeat % 3]:
             figures = one_run(name, args.lessons, args.duration, make)
             figures["repeat"] = repeat + 1
             runs.append(figures)
