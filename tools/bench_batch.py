@@ -212,7 +212,8 @@ def main(argv: list[str] | None = None) -> int:
     runs = []
     for repeat in range(args.repeat):
         # Each repeat starts with another executor: the machine's load drifts.
-        for name, make in executors[repeat % 3 :] + executors[: repeat % 3]:
+        first = repeat % len(executors)
+        for name, make in executors[first:] + executors[:first]:
             figures = one_run(name, args.lessons, args.duration, make)
             figures["repeat"] = repeat + 1
             runs.append(figures)
