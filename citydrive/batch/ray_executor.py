@@ -60,20 +60,24 @@ class RayExecutor:
     def run(self, tasks: Sequence[Task]) -> Iterator[dict[str, Any]]:
         """Each task's row as it finishes; a task Ray lost gives a row with Ray's error.
         At most `IN_FLIGHT` tasks per CPU are handed to Ray at a time, so a batch of any
-        size costs Ray and the wait the same."""
+        size costs Ray and the wait the same; every task done by then is taken at once."""
         ray = self._ray
         waiting = list(reversed(tasks))
         while waiting or self._pending:
             while waiting and len(self._pending) < IN_FLIGHT * self.workers:
                 task = waiting.pop()
                 self._pending[self._remote.remote(task)] = task
-            done, _ = ray.wait(list(self._pending), num_returns=1)
-            task = self._pending.pop(done[0])
-            try:
-                yield ray.get(done[0])
-            except ray.exceptions.RayError as error:
-                row = empty_outcome(f"the Ray task failed: {' '.join(str(error).split())}")
-                yield {**task.fields(), **row, "overhead_s": 0.0, "max_rss_mb": None, "cpu_s": None}
+            refs = list(self._pending)
+            ray.wait(refs, num_returns=1)
+            done, _ = ray.wait(refs, num_returns=len(refs), timeout=0)  # all that are done
+            for ref in done:
+                task = self._pending.pop(ref)
+                try:
+                    yield ray.get(ref)
+                except ray.exceptions.RayError as error:
+                    why = f"the Ray task failed: {' '.join(str(error).split())}"
+                    row = {**empty_outcome(why), "overhead_s": 0.0, "max_rss_mb": None}
+                    yield {**task.fields(), **row, "cpu_s": None}
 
     def close(self) -> None:
         """Cancel the tasks still running; shut Ray down if this executor started it."""
