@@ -25,7 +25,8 @@ spawned each lesson afresh would pay per lesson, instead of the fork server's fo
 many rows a second the results file takes (each its own transaction, as a batch writes
 them).
 
-The machine may be shared with other work: its load average is reported beside each run.
+The machine may be shared with other work: its load average is reported beside each run,
+and the best run of each executor (the one other work disturbed least) is compared too.
 """
 
 from __future__ import annotations
@@ -233,7 +234,16 @@ def main(argv: list[str] | None = None) -> int:
                 mine["ray-local-2"]["lessons_per_hour"] / mine["pool-2"]["lessons_per_hour"]
             )
             mine["ray-local-2"]["throughput_vs_pool_2"] = round(ray_vs_pool, 3)
+    best = {
+        name: max(r["lessons_per_hour"] for r in runs if r["executor"] == name)
+        for name, _ in executors
+    }
     report = {
+        "best_lessons_per_hour": best,
+        "best_speedup_2_over_1": round(best["pool-2"] / best["pool-1"], 3),
+        "best_ray_over_pool_2": round(best["ray-local-2"] / best["pool-2"], 3)
+        if "ray-local-2" in best
+        else None,
         "cores": os.cpu_count(),
         "duration_s": args.duration,
         "fresh_import_s": round(import_seconds(), 2),
