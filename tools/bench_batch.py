@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Throughput, executor overhead and memory of `citydrive batch`.
 
-    python tools/bench_batch.py [--lessons 8] [--duration 120] [--repeat 2] [--no-ray] [--json]
+    python tools/bench_batch.py [--lessons 8] [--lesson first-drive] [--duration 120]
+        [--repeat 2] [--no-ray] [--json]
 
-Runs the same batch (the first-drive lesson with seeds 1..N, each `--duration` simulated
-seconds) with 1 local worker, 2 local workers and on a local Ray cluster of 2 CPUs, each
+Runs the same batch (a lesson with seeds 1..N, each `--duration` simulated seconds or, with
+0, to the end of its route) with 1 local worker, 2 local workers and on a local Ray cluster of 2 CPUs, each
 into a fresh folder, `--repeat` times (each time beginning with the next executor), and
 reports per run:
 
@@ -109,11 +110,11 @@ class Quiet:
         pass
 
 
-def one_run(name: str, lessons: int, duration: float, make_executor) -> dict:
+def one_run(name: str, lessons: int, duration: float | None, make_executor, lesson: str) -> dict:
     """Run the batch once on the executor `make_executor()` gives; its figures."""
     out = Path(tempfile.mkdtemp(prefix=f"bench-batch-{name}-"))
     batch = parse_batch(
-        {"lessons": ["first-drive"], "seeds": list(range(1, lessons + 1)), "duration_s": duration},
+        {"lessons": [lesson], "seeds": list(range(1, lessons + 1)), "duration_s": duration},
         Path("bench"),
     )
     tasks = expand(batch, out)
@@ -200,7 +201,10 @@ def store_rows_per_second(rows: int = 500) -> float:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--lessons", type=int, default=8)
-    parser.add_argument("--duration", type=float, default=120.0, help="each lesson [s]")
+    parser.add_argument("--lesson", default="first-drive", help="the lesson of the batch")
+    parser.add_argument(
+        "--duration", type=float, default=120.0, help="each lesson [s]; 0: to its route's end"
+    )
     parser.add_argument("--repeat", type=int, default=2)
     parser.add_argument("--no-ray", action="store_true", help="the local pool only")
     parser.add_argument("--json", action="store_true", help="print the figures as JSON")
@@ -215,7 +219,7 @@ def main(argv: list[str] | None = None) -> int:
         # Each repeat starts with another executor: the machine's load drifts.
         first = repeat % len(executors)
         for name, make in executors[first:] + executors[:first]:
-            figures = one_run(name, args.lessons, args.duration, make)
+            figures = one_run(name, args.lessons, args.duration or None, make, args.lesson)
             figures["repeat"] = repeat + 1
             runs.append(figures)
             print(
@@ -245,7 +249,8 @@ def main(argv: list[str] | None = None) -> int:
         if "ray-local-2" in best
         else None,
         "cores": os.cpu_count(),
-        "duration_s": args.duration,
+        "lesson": args.lesson,
+        "duration_s": args.duration or None,
         "fresh_import_s": round(import_seconds(), 2),
         "results_rows_per_s": round(store_rows_per_second()),
         "runs": runs,
