@@ -61,6 +61,7 @@ def run_interactive_lesson(
     warn: Callable[[str], None] | None = None,
     extra_listeners: Sequence[Any] = (),
     speed: float | None = 1.0,
+    camera: str = "chase",
 ) -> LessonOutcome:
     """Run `spec` in a window, driven by a person, in real time.
 
@@ -74,9 +75,10 @@ def run_interactive_lesson(
         extra_listeners: more lesson listeners (a server, a test's script), told of each
             tick before the view.
         speed: real-time factor; None runs as fast as possible (for tests).
+        camera: the camera the window starts with (`viewer.cameras.CAMERA_NAMES`).
 
-    Closing the window or Esc ends the lesson ("window closed"); P pauses and resumes;
-    unplugging the wheel pauses until it is back.
+    Closing the window or Esc ends the lesson ("window closed"); P pauses and resumes; V
+    switches camera; unplugging the wheel pauses until it is back.
 
     Raises:
         NoDisplayError: there is no display to open a window on.
@@ -92,7 +94,7 @@ def run_interactive_lesson(
     window = Window(title=f"citydrive - {spec.name}")
     try:
         driver = pick_driver(device_profile, control, car.gear_count, progress)
-        viewer = ViewerListener(Path(out_dir), window=window, consumers=[driver])
+        viewer = ViewerListener(Path(out_dir), window=window, consumers=[driver], camera=camera)
         return run_lesson(
             spec,
             Path(out_dir),

@@ -19,6 +19,7 @@ from citydrive.lesson.loop import LessonOutcome, run_lesson
 from citydrive.lesson.spec import MISBEHAVIOURS, LessonSpec, load_lesson, spot_lesson
 from citydrive.report import ReportListener, default_db_path
 from citydrive.rules import verdict_title
+from citydrive.viewer.cameras import CAMERA_KEY_NAME, CAMERA_NAMES
 from citydrive.viewer.listener import ViewerListener
 
 
@@ -50,6 +51,12 @@ def register(commands) -> None:
     run.add_argument(
         "--device",
         help="input device profile (see `citydrive joystick list`), a YAML file, or keyboard",
+    )
+    run.add_argument(
+        "--camera",
+        choices=CAMERA_NAMES,
+        default="chase",
+        help=f"the window's camera to start with (default chase; {CAMERA_KEY_NAME} switches)",
     )
     run.add_argument("--out", type=Path, help="directory for the log and summary")
     run.add_argument(
@@ -177,6 +184,7 @@ def _drive(spec, out: Path, args: argparse.Namespace, listeners: list) -> Lesson
                 warn=say,
                 extra_listeners=listeners,
                 speed=args.speed or 1.0,
+                camera=args.camera,
             )
         except NoDisplayError as error:
             if args.device is not None:

@@ -10,6 +10,7 @@ from collections import deque
 from pathlib import Path
 
 from citydrive.cli.server_commands import add_connect_arguments, connect
+from citydrive.viewer.cameras import CAMERA_KEY_NAME, CAMERA_NAMES
 from citydrive.viewer.display import NoDisplayError
 
 FRAME_TIME = 1 / 30
@@ -22,6 +23,12 @@ def register(commands) -> None:
     """Add the `view` subcommand."""
     parser = commands.add_parser("view", help="draw a served lesson (the graphics client)")
     add_connect_arguments(parser)
+    parser.add_argument(
+        "--camera",
+        choices=CAMERA_NAMES,
+        default="map",
+        help=f"the camera to start with (default map; {CAMERA_KEY_NAME} switches)",
+    )
     parser.add_argument("--out", type=Path, help="folder for pictures of violations")
     parser.add_argument("--frames", type=int, help="stop after this many frames")
     parser.add_argument("--screenshot", type=Path, help="save the last frame drawn as PNG")
@@ -48,7 +55,7 @@ def run(args: argparse.Namespace) -> int:
         print("citydrive: error: the server sent no lesson", file=sys.stderr)
         feed.close()
         return 2
-    viewer = ViewerListener(args.out, window=window)
+    viewer = ViewerListener(args.out, window=window, camera=args.camera)
     info = lesson_info(hello, client)
     viewer.lesson_started(info)
     frames = 0

@@ -1,4 +1,5 @@
-"""`Camera`: which part of the city the view shows, north up, and how large."""
+"""`Camera`: the map camera: which part of the city the view shows, north up, and how large
+(for the instructor and the remote view)."""
 
 from __future__ import annotations
 
@@ -20,6 +21,11 @@ class Camera:
         size: screen size (width, height) [px].
         zoom: a value of `ZOOM_LEVELS` [px/m].
     """
+
+    kind = "map"
+    """The camera's name (`cameras.CAMERA_NAMES`)."""
+    rotated = False
+    """North stays up: the road tiles can be blitted."""
 
     def __init__(self, size: tuple[int, int], zoom: float = DEFAULT_ZOOM):
         self.size = size
@@ -43,6 +49,10 @@ class Camera:
     def follow(self, x: float, y: float) -> None:
         """Centre on (x, y) [m]."""
         self.centre = (x, y)
+
+    def follow_frame(self, frame) -> None:
+        """Centre on the learner's car of a `ViewFrame`."""
+        self.follow(frame.ego.x, frame.ego.y)
 
     @property
     def origin(self) -> tuple[int, int]:

@@ -31,3 +31,9 @@ class ViewFrame:
     """The lesson's name."""
     ended: str | None = None
     """Why the lesson ended, once it has."""
+    speed_limit: float | None = None
+    """The limit of the road the car is on (`RoadLimit`) [m/s]."""
+    street: str = ""
+    """The name of the street the car is on ('' where the network has none)."""
+    along: float | None = None
+    """The car's front bumper along the lesson route [m]; None without a route."""

@@ -1,6 +1,7 @@
-"""`Hud`: the instruments and messages over the map: speed, rev counter, gear, pedals,
-indicators, the speed limit sign, the lesson clock, the next turn, instructor messages, the
-warning banner, and the pause screen."""
+"""`Hud`: the instruments and messages over the view: speed, rev counter, gear, pedals,
+indicators, the road's speed limit sign, the lesson clock, the next turn, the street, the
+instructor's messages and the warning banner, each in its place of the `HudLayout` (never
+over the road ahead)."""
 
 from __future__ import annotations
 
@@ -11,30 +12,15 @@ import pygame
 from citydrive.units import to_kmh
 from citydrive.viewer import palette
 from citydrive.viewer.frame import ViewFrame
+from citydrive.viewer.hud_layout import HudLayout
 from citydrive.viewer.text import TextCache
 
-DIAL_RADIUS = 66
+DIAL_RADIUS = 54
 """Rev counter [px]."""
 DIAL_SWEEP = (225.0, -45.0)
 """Needle angle at 0 rpm and at the dial's top [deg, CCW from the screen's right]."""
 BLINK_PERIOD = 0.8
 """Indicator lamp period [s]."""
-PAUSE_TEXT = {
-    "user": "Paused - press P (or the pause button) to go on",
-    "wheel": "The wheel is unplugged - plug it back in to go on",
-}
-"""What the pause screen says for each party holding the lesson."""
-
-
-def banner_rect(size: tuple[int, int]) -> pygame.Rect:
-    """Where the warning banner goes on a screen of `size` [px]."""
-    width, _ = size
-    return pygame.Rect(round(width * 0.15), 64, round(width * 0.7), 46)
-
-
-def panel_rect(size: tuple[int, int]) -> pygame.Rect:
-    """The instrument panel, bottom left [px]."""
-    return pygame.Rect(12, size[1] - 170, 400, 158)
 
 
 def gear_text(gear: int) -> str:
@@ -55,22 +41,20 @@ class Hud:
         self.redline_rpm = redline_rpm
         self.dial_max_rpm = math.ceil((redline_rpm + 500.0) / 1000.0) * 1000.0
         self._dial = self._dial_face()
-        self._shade: pygame.Surface | None = None
 
-    def draw(self, surface: pygame.Surface, frame: ViewFrame) -> None:
-        """Draw every part of the HUD onto `surface`."""
-        size = surface.get_size()
-        self._panel(surface, frame, panel_rect(size))
-        self._clock(surface, frame)
-        if frame.snapshot is not None and frame.snapshot.speed_limit:
-            self._limit_sign(surface, to_kmh(frame.snapshot.speed_limit), (size[0] - 52, 52))
+    def draw(self, surface: pygame.Surface, frame: ViewFrame, layout: HudLayout) -> None:
+        """Draw every part of the HUD onto `surface`, where `layout` puts it."""
+        self._panel(surface, frame, layout.panel)
+        self._clock(surface, frame, layout.clock)
+        if frame.speed_limit:
+            self._limit_sign(surface, to_kmh(frame.speed_limit), layout.limit.center)
         if frame.next_turn is not None:
-            self._next_turn(surface, frame.next_turn.text, frame.next_turn.action)
-        self._messages(surface, frame.messages)
+            self._next_turn(surface, frame.next_turn, layout.next_turn)
+        if frame.street:
+            self._street(surface, frame.street, layout)
+        self._messages(surface, frame.messages, layout.messages)
         if frame.banner is not None:
-            self._banner(surface, frame.banner)
-        if frame.paused_by or frame.ended:
-            self._pause_screen(surface, frame)
+            self._banner(surface, frame.banner, layout.banner)
 
     # --- instruments -------------------------------------------------------------------
 
@@ -86,18 +70,18 @@ class Hud:
         pygame.draw.line(surface, palette.HUD_ACCENT, centre, _polar(centre, 10, angle), 3)
         pygame.draw.circle(surface, palette.HUD_TEXT, centre, 5)
         rpm_text = self.text.render(f"{rpm:4.0f}", 18, palette.HUD_DIM)
-        surface.blit(rpm_text, rpm_text.get_rect(center=(centre[0], centre[1] - 22)))
+        surface.blit(rpm_text, rpm_text.get_rect(center=(centre[0], centre[1] + 24)))
         x = rect.left + 2 * DIAL_RADIUS + 36
         speed = self.text.render(f"{to_kmh(abs(ego.speed)):3.0f}", 64, palette.HUD_TEXT, True)
-        surface.blit(speed, speed.get_rect(topright=(x + 86, rect.top + 30)))
+        surface.blit(speed, speed.get_rect(topright=(x + 86, rect.top + 24)))
         unit = self.text.render("km/h", 22, palette.HUD_DIM)
-        surface.blit(unit, (x + 90, rect.top + 62))
+        surface.blit(unit, (x + 90, rect.top + 56))
         gear = self.text.render(gear_text(ego.gear), 48, palette.HUD_ACCENT, True)
-        surface.blit(gear, gear.get_rect(center=(x + 40, rect.top + 120)))
+        surface.blit(gear, gear.get_rect(center=(x + 40, rect.top + 96)))
         label = self.text.render("gear", 16, palette.HUD_DIM)
-        surface.blit(label, label.get_rect(center=(x + 40, rect.top + 146)))
-        self._indicators(surface, frame, x, rect.top + 14)
-        self._pedals(surface, frame, rect.right - 70, rect.top + 90)
+        surface.blit(label, label.get_rect(center=(x + 40, rect.top + 120)))
+        self._indicators(surface, frame, x, rect.top + 8)
+        self._pedals(surface, frame, rect.right - 70, rect.top + 86)
 
     def _dial_face(self) -> pygame.Surface:
         size = 2 * DIAL_RADIUS
@@ -114,8 +98,8 @@ class Hud:
             pygame.draw.line(
                 face, palette.HUD_TEXT, _polar(centre, 14, angle), _polar(centre, 4, angle), 2
             )
-            number = self.text.render(str(thousand), 16, palette.HUD_TEXT)
-            face.blit(number, number.get_rect(center=_polar(centre, 24, angle)))
+            number = self.text.render(str(thousand), 15, palette.HUD_TEXT)
+            face.blit(number, number.get_rect(center=_polar(centre, 22, angle)))
         return face
 
     def _indicators(self, surface: pygame.Surface, frame: ViewFrame, x: int, y: int) -> None:
@@ -144,16 +128,18 @@ class Hud:
         label = self.text.render("C  B  T", 16, palette.HUD_DIM)
         surface.blit(label, (x - 1, bottom + 6))
 
-    def _clock(self, surface: pygame.Surface, frame: ViewFrame) -> None:
+    def _clock(self, surface: pygame.Surface, frame: ViewFrame, rect: pygame.Rect) -> None:
         minutes, seconds = divmod(int(frame.t), 60)
         clock = self.text.render(f"{minutes:02d}:{seconds:02d}", 40, palette.HUD_TEXT, True)
-        title = self.text.render(frame.title, 18, palette.HUD_DIM) if frame.title else None
-        width = max(clock.get_width(), title.get_width() if title else 0, 96)
-        box = pygame.Rect(12, 12, width + 24, 60 if title else 50)
+        title = _fit(self.text, frame.title, 18, palette.HUD_DIM, rect.width - 24)
+        width = max(clock.get_width(), title.get_width() if frame.title else 0, 96)
+        box = pygame.Rect(rect.left, rect.top, min(width + 24, rect.width), rect.height)
+        if not frame.title:
+            box.height = 50
         pygame.draw.rect(surface, palette.HUD_PANEL, box, border_radius=8)
-        surface.blit(clock, (24, 18))
-        if title is not None:
-            surface.blit(title, (24, 50))
+        surface.blit(clock, (box.left + 12, box.top + 6))
+        if frame.title:
+            surface.blit(title, (box.left + 12, box.top + 38))
 
     def _limit_sign(
         self, surface: pygame.Surface, limit_kmh: float, centre: tuple[int, int]
@@ -165,30 +151,36 @@ class Hud:
 
     # --- messages ----------------------------------------------------------------------
 
-    def _next_turn(self, surface: pygame.Surface, text: str, action: str) -> None:
-        line = self.text.render(text, 28, palette.HUD_TEXT, True)
-        width = line.get_width() + 64
-        box = pygame.Rect(0, 12, width, 42)
-        box.centerx = surface.get_width() // 2
-        pygame.draw.rect(surface, palette.HUD_PANEL, box, border_radius=8)
-        surface.blit(line, (box.left + 52, box.top + 10))
-        _turn_arrow(surface, action, (box.left + 26, box.centery))
+    def _next_turn(self, surface: pygame.Surface, turn, rect: pygame.Rect) -> None:
+        pygame.draw.rect(surface, palette.HUD_PANEL, rect, border_radius=8)
+        line = _fit(self.text, turn.text, 28, palette.HUD_TEXT, rect.width - 64, bold=True)
+        surface.blit(line, (rect.left + 52, rect.top + 10))
+        if turn.street:
+            onto = _fit(self.text, f"onto {turn.street}", 22, palette.HUD_DIM, rect.width - 64)
+            surface.blit(onto, (rect.left + 52, rect.top + 38))
+        _turn_arrow(surface, turn.action, (rect.left + 26, rect.centery))
 
-    def _messages(self, surface: pygame.Surface, lines: tuple[tuple[str, float], ...]) -> None:
-        width, height = surface.get_size()
-        y = height - 60 - 34 * len(lines)
-        for text, alpha in lines:
-            line = self.text.render(text, 26, palette.HUD_TEXT)
+    def _street(self, surface: pygame.Surface, street: str, layout: HudLayout) -> None:
+        line = self.text.render(street, 24, palette.HUD_TEXT, True)
+        box = line.get_rect().inflate(20, 8)
+        box.midbottom = (surface.get_width() // 2, layout.banner.top - 6)
+        pygame.draw.rect(surface, palette.HUD_PANEL, box, border_radius=6)
+        surface.blit(line, line.get_rect(center=box.center))
+
+    def _messages(
+        self, surface: pygame.Surface, lines: tuple[tuple[str, float], ...], rect: pygame.Rect
+    ) -> None:
+        y = rect.top
+        for text, alpha in lines[-(rect.height // 34) :]:
+            line = _fit(self.text, text, 24, palette.HUD_TEXT, rect.width - 24)
             box = pygame.Surface((line.get_width() + 24, 30), pygame.SRCALPHA)
             box.fill((*palette.HUD_PANEL, 210))
-            box.blit(line, (12, 5))
+            box.blit(line, (12, 6))
             box.set_alpha(round(255 * alpha))
-            left = max((width - box.get_width()) // 2, panel_rect((width, height)).right + 12)
-            surface.blit(box, (left, y))
+            surface.blit(box, (rect.right - box.get_width(), y))
             y += 34
 
-    def _banner(self, surface: pygame.Surface, banner) -> None:
-        rect = banner_rect(surface.get_size())
+    def _banner(self, surface: pygame.Surface, banner, rect: pygame.Rect) -> None:
         colour = palette.SEVERITY_COLOURS.get(banner.severity, palette.SEVERITY_COLOURS["minor"])
         plate = pygame.Surface(rect.size)
         plate.fill(colour)
@@ -200,22 +192,6 @@ class Hud:
         plate.set_alpha(round(255 * banner.alpha))
         surface.blit(plate, rect)
 
-    def _pause_screen(self, surface: pygame.Surface, frame: ViewFrame) -> None:
-        if self._shade is None or self._shade.get_size() != surface.get_size():
-            self._shade = pygame.Surface(surface.get_size(), pygame.SRCALPHA)
-            self._shade.fill(palette.PAUSE_SHADE)
-        surface.blit(self._shade, (0, 0))
-        if frame.ended:
-            first, *more = frame.ended.split("\n")
-            lines = [f"Lesson over: {first}", *more]
-        else:
-            lines = [PAUSE_TEXT.get(who, f"Paused by {who}") for who in frame.paused_by]
-        y = surface.get_height() // 2 - 24 * len(lines)
-        for text in lines:
-            line = self.text.render(text, 34, palette.HUD_TEXT, True)
-            surface.blit(line, line.get_rect(midtop=(surface.get_width() // 2, y)))
-            y += 48
-
 
 def _polar(centre: tuple[int, int], inset: float, angle: float) -> tuple[float, float]:
     """The point `inset` [px] inside the dial's rim at `angle` [rad]."""
@@ -223,12 +199,14 @@ def _polar(centre: tuple[int, int], inset: float, angle: float) -> tuple[float, 
     return centre[0] + radius * math.cos(angle), centre[1] - radius * math.sin(angle)
 
 
-def _fit(text: TextCache, line: str, size: int, colour, width: int) -> pygame.Surface:
+def _fit(
+    text: TextCache, line: str, size: int, colour, width: int, bold: bool = False
+) -> pygame.Surface:
     """`line` rendered, shortened with an ellipsis to fit `width` [px]."""
-    rendered = text.render(line, size, colour)
+    rendered = text.render(line, size, colour, bold)
     while rendered.get_width() > width and len(line) > 4:
         line = line[: max(4, int(len(line) * width / rendered.get_width()) - 2)].rstrip() + "…"
-        rendered = text.render(line, size, colour)
+        rendered = text.render(line, size, colour, bold)
     return rendered
 
 

@@ -19,11 +19,13 @@ import pygame
 
 from citydrive.rules import verdict_title
 from citydrive.viewer.camera import DEFAULT_ZOOM
+from citydrive.viewer.cameras import check_camera, next_camera
 from citydrive.viewer.frame import ViewFrame
 from citydrive.viewer.hud_state import Banner, BannerTracker, MessageTracker
 from citydrive.viewer.motion import frame_ahead
 from citydrive.viewer.next_turn import RouteGuide
 from citydrive.viewer.pictures import PictureTaker
+from citydrive.viewer.road_limit import RoadLimit
 from citydrive.viewer.scene import SceneRenderer
 from citydrive.viewer.window import DEFAULT_SIZE, Window
 
@@ -35,6 +37,8 @@ PICTURE_MEMORY = 120.0
 """Frames are kept this long for the pictures of their worst moments [s]."""
 ZOOM_IN_KEYS = (pygame.K_PLUS, pygame.K_EQUALS, pygame.K_KP_PLUS)
 ZOOM_OUT_KEYS = (pygame.K_MINUS, pygame.K_KP_MINUS)
+CAMERA_KEY = pygame.K_v
+"""Switches to the next camera (`cameras.next_camera`)."""
 
 
 def _verdict_line(outcome) -> str:
@@ -53,7 +57,9 @@ class ViewerListener:
         consumers: input sources given every pygame event (`handle_event`), e.g. the
             keyboard or joystick source driving the lesson.
         size: offscreen picture size [px] (a window has its own).
-        zoom: starting zoom [px/m].
+        zoom: the map camera's starting zoom [px/m].
+        camera: the camera the window starts with (`cameras.CAMERA_NAMES`); pictures of
+            faults are always taken with the map camera.
     """
 
     def __init__(
@@ -63,8 +69,10 @@ class ViewerListener:
         consumers: Iterable[Any] = (),
         size: tuple[int, int] = DEFAULT_SIZE,
         zoom: float = DEFAULT_ZOOM,
+        camera: str = "map",
     ):
         self.window = window
+        self.camera_name = check_camera(camera)
         self.consumers = list(consumers)
         self.pictures = PictureTaker(out_dir) if out_dir is not None else None
         self.banner = BannerTracker()
@@ -73,7 +81,11 @@ class ViewerListener:
         self._offscreen: pygame.Surface | None = None
         self.renderer: SceneRenderer | None = None
         self.camera = None
+        self._cameras: dict[str, Any] = {}
+        self.picture_camera = None
+        """The map camera the pictures of faults are drawn with."""
         self.guide: RouteGuide | None = None
+        self.limit: RoadLimit | None = None
         self.control = None
         self.title = ""
         self.frame: ViewFrame | None = None
@@ -84,24 +96,50 @@ class ViewerListener:
         """The frames of the last `PICTURE_MEMORY` seconds, oldest first."""
 
     @property
+    def picture_surface(self) -> pygame.Surface:
+        """Where pictures of faults are drawn: offscreen, at the picture size."""
+        if self._offscreen is None:
+            self._offscreen = pygame.Surface(self._size)
+        return self._offscreen
+
+    @property
     def surface(self) -> pygame.Surface:
         """Where frames are drawn."""
         if self.window is not None:
             return self.window.surface
-        if self._offscreen is None:
-            self._offscreen = pygame.Surface(self._size)
-        return self._offscreen
+        return self.picture_surface
 
     # --- LessonListener ----------------------------------------------------------------
 
     def lesson_started(self, info) -> None:
         """Build the renderer for the lesson's network and car."""
         self.renderer = SceneRenderer.for_lesson(info)
-        self.camera = self.renderer.camera(self.surface.get_size(), self._zoom)
-        self.guide = RouteGuide(info.geometry, info.route)
+        self._cameras = {}
+        self.camera = self._camera(self.camera_name)
+        self.picture_camera = self.renderer.camera(self._size, self._zoom)
+        path = self.renderer.route_path
+        self.guide = RouteGuide(info.geometry, path, info.car) if path is not None else None
+        self.limit = RoadLimit(info.geometry)
         self.control = info.control
-        self.title = getattr(info.spec, "name", "")
+        spec = info.spec
+        self.title = spec.get("name") if isinstance(spec, dict) else getattr(spec, "name", "")
+        self.title = self.title or ""
         self.handle_events()
+
+    def _camera(self, name: str):
+        """The camera named `name`, made once per lesson (each keeps its own smoothing)."""
+        camera = self._cameras.get(name)
+        if camera is None:
+            camera = self._cameras[name] = self.renderer.camera(
+                self.surface.get_size(), self._zoom, name
+            )
+        return camera
+
+    def switch_camera(self, name: str | None = None) -> None:
+        """Show the view through camera `name` (the next one if None)."""
+        self.camera_name = check_camera(name or next_camera(self.camera_name))
+        if self.renderer is not None:
+            self.camera = self._camera(self.camera_name)
 
     def lesson_tick(self, tick) -> None:
         """Take the events, then draw the tick (and picture its violations)."""
@@ -113,6 +151,7 @@ class ViewerListener:
         self.handle_events()
         self.banner.update(tick.t, tick.warnings)
         self.messages.update(tick.t, tick.messages)
+        guide = self.guide
         self.frame = ViewFrame(
             t=tick.t,
             ego=tick.state,
@@ -120,8 +159,11 @@ class ViewerListener:
             controls=tick.controls,
             banner=self.banner.banner(tick.t),
             messages=tuple(self.messages.lines(tick.t)),
-            next_turn=self.guide.update(tick.snapshot) if self.guide else None,
+            next_turn=guide.update(tick.state) if guide else None,
             title=self.title,
+            speed_limit=self.limit.update(tick.snapshot),
+            street=guide.street(tick.snapshot.edge_id) if guide else "",
+            along=guide.along if guide else None,
         )
         if self.pictures is not None:
             self._remember(self.frame)
@@ -145,8 +187,9 @@ class ViewerListener:
             if frame is None:
                 continue
             banner = Banner(violation.message, violation.severity, violation.rule, 1.0)
-            self.draw(replace(frame, banner=banner, ended=None, paused_by=()))
-            self.pictures.save(self.surface, frame.t, violation)
+            picture = replace(frame, banner=banner, ended=None, paused_by=())
+            self.renderer.draw(self.picture_surface, picture, self.picture_camera)
+            self.pictures.save(self.picture_surface, frame.t, violation)
 
     def lesson_between(self, since: float) -> None:
         """Take the events and draw the last tick carried forward by `since` [s] of
@@ -212,6 +255,8 @@ class ViewerListener:
                 self._end()
             elif event.key == pygame.K_p:
                 self.toggle_pause()
+            elif event.key == CAMERA_KEY:
+                self.switch_camera()
             elif event.key in ZOOM_IN_KEYS and self.camera is not None:
                 self.camera.zoom_in()
             elif event.key in ZOOM_OUT_KEYS and self.camera is not None:

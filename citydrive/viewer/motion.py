@@ -38,4 +38,5 @@ def frame_ahead(frame: ViewFrame, dt: float) -> ViewFrame:
             for other in snapshot.nearby
         )
         snapshot = replace(snapshot, nearby=nearby)
-    return replace(frame, t=frame.t + dt, ego=moved, snapshot=snapshot)
+    along = None if frame.along is None else frame.along + ego.speed * dt
+    return replace(frame, t=frame.t + dt, ego=moved, snapshot=snapshot, along=along)

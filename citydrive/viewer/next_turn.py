@@ -1,9 +1,12 @@
-"""`RouteGuide`: the next turn of the lesson route ahead of the car, from the route's edges and
-the network's connections (their direction), without pygame."""
+"""`RouteGuide`: the next turn of the lesson route ahead of the car, measured along the
+route's own path (`RoutePath`), so a car passing an obstruction on the other side of the
+road, or a little off its lane, is still where it is on the route. No pygame."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+
+from citydrive.world.route_path import RouteProgress
 
 LOOKAHEAD = 2000.0
 """Turns farther than this are not announced [m]."""
@@ -18,9 +21,11 @@ class NextTurn:
     action: str
     """'left', 'slight left', 'right', 'slight right', 'U-turn' or 'end' (of the route)."""
     distance: float
-    """From the car's front to the junction (or the route's end) [m]; 0 inside it."""
+    """From the car's front to the junction's stop line (or the route's end) [m]; 0 in it."""
     onto: str | None = None
     """The edge after the turn."""
+    street: str = ""
+    """The name of the street after the turn ('' where the network has none)."""
 
     @property
     def text(self) -> str:
@@ -41,38 +46,46 @@ def _rounded(distance: float) -> int:
 
 
 class RouteGuide:
-    """Follows the car along `route` and names its next turn."""
+    """Follows the car along a lesson's `RoutePath` and names its next turn.
 
-    def __init__(self, geometry, route: tuple[str, ...] | list[str]):
+    Args:
+        geometry: the network (for street names).
+        path: the route's path.
+        car: the learner's `CarSpec` (where its front bumper is).
+    """
+
+    def __init__(self, geometry, path, car):
         self.geometry = geometry
-        self.route = list(route)
-        self.index = 0
-        """The route edge the car is on or has last been on."""
-        self._directions = {}
+        self.path = path
+        self.progress = RouteProgress(path, car)
+        self._streets: dict[str, str] = {}
 
-    def _direction(self, edge: str, following: str) -> str:
-        key = (edge, following)
-        if key not in self._directions:
-            self._directions[key] = dict(self.geometry.next_edges(edge)).get(following, "s")
-        return self._directions[key]
+    @property
+    def along(self) -> float:
+        """The car's front bumper along the route [m]."""
+        return self.progress.front_along
 
-    def update(self, snapshot) -> NextTurn | None:
-        """The next turn seen from `snapshot`; None without a route."""
-        if not self.route or snapshot is None:
-            return None
-        edge = snapshot.edge_id
-        if edge in self.route[self.index :]:
-            self.index = self.route.index(edge, self.index)
-        on_edge = edge == self.route[self.index] and not snapshot.in_junction
-        distance = 0.0
-        if on_edge and snapshot.lane_pos is not None:
-            distance = max(self.geometry.edge_length(edge) - snapshot.lane_pos, 0.0)
-        for k in range(self.index + 1, len(self.route)):
-            before, after = self.route[k - 1], self.route[k]
-            direction = self._direction(before, after)
-            if direction in TURNS:
-                return NextTurn(TURNS[direction], distance, after)
-            distance += self.geometry.edge_length(after)
+    def street(self, edge_id: str | None) -> str:
+        """The street name of an edge ('' for none, or for a junction)."""
+        if not edge_id or edge_id.startswith(":") or not self.geometry.has_edge(edge_id):
+            return ""
+        name = self._streets.get(edge_id)
+        if name is None:
+            name = self._streets[edge_id] = self.geometry.net.getEdge(edge_id).getName() or ""
+        return name
+
+    def update(self, state) -> NextTurn | None:
+        """The next turn with the car at `state` (a `VehicleState`); None when it is
+        farther than `LOOKAHEAD`."""
+        self.progress.update(state)
+        front = self.along
+        for turn in self.path.turns:
+            if turn.direction not in TURNS or turn.at + turn.crossing < front:
+                continue
+            distance = turn.at - front
             if distance > LOOKAHEAD:
                 return None
-        return NextTurn("end", distance)
+            onto = None if turn.link is None else self.geometry.lane(turn.link.to_lane).edge_id
+            return NextTurn(TURNS[turn.direction], max(distance, 0.0), onto, self.street(onto))
+        distance = self.path.length - front
+        return None if distance > LOOKAHEAD else NextTurn("end", max(distance, 0.0))

@@ -1,19 +1,28 @@
 """`SceneRenderer`: the pure drawing core. It draws a `ViewFrame` onto any pygame Surface (a
-window, or an offscreen Surface for pictures and tests): the cached road tiles, the signal
-lamps, the traffic, the learner's car and the HUD. It never talks to SUMO."""
+window, or an offscreen Surface for pictures and tests) through a camera: the roads, the
+signal lamps, the traffic, the learner's car, the HUD and the pause and end screens. It
+never talks to SUMO."""
 
 from __future__ import annotations
 
 import pygame
 
 from citydrive.viewer.camera import DEFAULT_ZOOM, Camera
+from citydrive.viewer.cameras import check_camera
+from citydrive.viewer.chase_camera import ChaseCamera
+from citydrive.viewer.flat_roads import FlatRoads
 from citydrive.viewer.frame import ViewFrame
 from citydrive.viewer.hud import Hud
+from citydrive.viewer.hud_layout import hud_layout
+from citydrive.viewer.palette import ROAD_COLOURS
 from citydrive.viewer.road_layer import RoadLayer
 from citydrive.viewer.road_shapes import road_shapes
+from citydrive.viewer.screens import Screens
+from citydrive.viewer.shape_set import ShapeSet
 from citydrive.viewer.signals import SignalLayer, signal_heads
 from citydrive.viewer.text import TextCache
 from citydrive.viewer.vehicles import draw_cars, draw_ego
+from citydrive.world.route_path import RoutePath, path_turn_radius
 
 RPM_PER_RAD_S = 60.0 / (2 * 3.141592653589793)
 """[rpm] per [rad/s]"""
@@ -26,32 +35,52 @@ class SceneRenderer:
         geometry: the network's `RoadGeometry`.
         car_length, car_width: the learner's car [m].
         redline_rpm: its rev limit [rpm], for the rev counter.
+        route_path: the lesson route's `RoutePath`, None without a route.
     """
 
     def __init__(
-        self, geometry, car_length: float = 4.5, car_width: float = 1.8, redline_rpm: float = 6500
+        self,
+        geometry,
+        car_length: float = 4.5,
+        car_width: float = 1.8,
+        redline_rpm: float = 6500,
+        route_path: RoutePath | None = None,
     ):
         self.geometry = geometry
-        self.roads = RoadLayer(road_shapes(geometry))
+        shapes = road_shapes(geometry)
+        self.roads = RoadLayer(shapes)
+        self.flat_roads = FlatRoads(ShapeSet(shapes, ROAD_COLOURS))
         self.signals = SignalLayer(signal_heads(geometry))
         self.car_size = (car_length, car_width)
-        self.hud = Hud(TextCache(), redline_rpm)
+        self.route_path = route_path
+        text = TextCache()
+        self.hud = Hud(text, redline_rpm)
+        self.screens = Screens(text)
 
     @classmethod
     def for_lesson(cls, info) -> SceneRenderer:
-        """A renderer for a lesson's `LessonInfo` (its geometry and car)."""
+        """A renderer for a lesson's `LessonInfo` (its geometry, car and route)."""
         car = info.car
-        return cls(info.geometry, car.length, car.width, car.redline_speed * RPM_PER_RAD_S)
+        path = None
+        if info.route:
+            path = RoutePath(info.geometry, info.route, path_turn_radius(car), car)
+        return cls(info.geometry, car.length, car.width, car.redline_speed * RPM_PER_RAD_S, path)
 
-    def camera(self, size: tuple[int, int], zoom: float = DEFAULT_ZOOM) -> Camera:
-        """A camera for a surface of `size` [px]."""
+    def camera(self, size: tuple[int, int], zoom: float = DEFAULT_ZOOM, kind: str = "map"):
+        """A camera named `kind` (`cameras.CAMERA_NAMES`) for a surface of `size` [px];
+        `zoom` [px/m] is the map camera's."""
+        if check_camera(kind) == "chase":
+            return ChaseCamera(size)
         return Camera(size, zoom)
 
-    def draw(self, surface: pygame.Surface, frame: ViewFrame, camera: Camera) -> None:
-        """Draw `frame` onto `surface`, the camera centred on the car."""
+    def draw(self, surface: pygame.Surface, frame: ViewFrame, camera) -> None:
+        """Draw `frame` onto `surface` through `camera`, which follows the car."""
         camera.size = surface.get_size()
-        camera.follow(frame.ego.x, frame.ego.y)
-        self.roads.draw(surface, camera)
+        camera.follow_frame(frame)
+        if camera.rotated:
+            self.flat_roads.draw(surface, camera)
+        else:
+            self.roads.draw(surface, camera)
         snapshot = frame.snapshot
         if snapshot is not None:
             self.signals.draw(surface, camera, snapshot.signals, frame.t)
@@ -66,4 +95,5 @@ class SceneRenderer:
             t=frame.t,
             braking=controls is not None and controls.brake > 0.05,
         )
-        self.hud.draw(surface, frame)
+        self.hud.draw(surface, frame, hud_layout(camera.size, camera.kind))
+        self.screens.draw(surface, frame)

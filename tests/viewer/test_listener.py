@@ -82,3 +82,14 @@ def test_escape_and_the_close_button_end_the_lesson(viewer, recorded, event):
     post(event)
     listener.lesson_tick(recorded.ticks[10])
     assert listener.control.end_reason == WINDOW_CLOSED
+
+
+def test_v_switches_camera_while_driving(viewer, recorded):
+    listener, _ = viewer
+    assert listener.camera.kind == "map"
+    seen = []
+    for k in range(3):
+        post(key(pygame.K_v))
+        listener.lesson_tick(recorded.ticks[20 + k])
+        seen.append(listener.camera_name)
+    assert seen == ["chase", "first-person", "map"]

@@ -10,7 +10,7 @@ import pygame
 from citydrive.lesson.catalogue import find_lesson
 from citydrive.lesson.loop import run_lesson
 from citydrive.viewer import palette
-from citydrive.viewer.hud import banner_rect
+from citydrive.viewer.hud_layout import hud_layout
 from citydrive.viewer.listener import ViewerListener
 from citydrive.viewer.pictures import picture_name
 from citydrive.viewer.window import DEFAULT_SIZE
@@ -33,7 +33,7 @@ def test_a_violation_leaves_a_picture_of_the_moment(tmp_path):
     assert entry["file"] == picture_name(entry["t"], "harsh_braking")
     picture = pygame.image.load(str(tmp_path / "pictures" / entry["file"]))
     assert picture.get_size() == DEFAULT_SIZE
-    corner = banner_rect(DEFAULT_SIZE).move(4, 4).topleft
+    corner = hud_layout(DEFAULT_SIZE, "map").banner.move(4, 4).topleft
     assert tuple(picture.get_at(corner))[:3] == palette.SEVERITY_COLOURS[harsh["severity"]]
     centre = (DEFAULT_SIZE[0] // 2, DEFAULT_SIZE[1] // 2)
     assert tuple(picture.get_at(centre))[:3] == palette.EGO_BODY

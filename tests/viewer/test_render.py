@@ -13,7 +13,7 @@ import pytest
 from citydrive.physics.types import VehicleState
 from citydrive.viewer import palette
 from citydrive.viewer.frame import ViewFrame
-from citydrive.viewer.hud import banner_rect
+from citydrive.viewer.hud_layout import hud_layout
 from citydrive.viewer.hud_state import BANNER_FADE, BANNER_TIME, BannerTracker
 from citydrive.viewer.scene import SceneRenderer
 from citydrive.viewer.signals import lamp_colour
@@ -139,7 +139,7 @@ def test_the_banner_shows_after_a_violation_in_its_severity_colour_then_fades(re
     tracker = BannerTracker()
     tracker.update(tick.t, tick.warnings)
     severity = tick.warnings[0].severity
-    corner = banner_rect(SIZE).move(4, 4).topleft
+    corner = hud_layout(SIZE, "map").banner.move(4, 4).topleft
 
     def shown(at: float):
         frame = replace(tick_frame(tick), t=at, banner=tracker.banner(at))
