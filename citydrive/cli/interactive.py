@@ -62,6 +62,7 @@ def run_interactive_lesson(
     extra_listeners: Sequence[Any] = (),
     speed: float | None = 1.0,
     camera: str = "chase",
+    hold: bool = True,
 ) -> LessonOutcome:
     """Run `spec` in a window, driven by a person, in real time.
 
@@ -76,9 +77,11 @@ def run_interactive_lesson(
             tick before the view.
         speed: real-time factor; None runs as fast as possible (for tests).
         camera: the camera the window starts with (`viewer.cameras.CAMERA_NAMES`).
+        hold: show the start screen until the candidate presses Enter (or a wheel button),
+            and the end screen until a key or the close button; False waits for neither.
 
     Closing the window or Esc ends the lesson ("window closed"); P pauses and resumes; V
-    switches camera; unplugging the wheel pauses until it is back.
+    switches camera; F1 shows the controls; unplugging the wheel pauses until it is back.
 
     Raises:
         NoDisplayError: there is no display to open a window on.
@@ -94,7 +97,9 @@ def run_interactive_lesson(
     window = Window(title=f"citydrive - {spec.name}")
     try:
         driver = pick_driver(device_profile, control, car.gear_count, progress)
-        viewer = ViewerListener(Path(out_dir), window=window, consumers=[driver], camera=camera)
+        viewer = ViewerListener(
+            Path(out_dir), window=window, consumers=[driver], camera=camera, hold=hold
+        )
         return run_lesson(
             spec,
             Path(out_dir),

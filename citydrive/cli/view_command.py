@@ -8,6 +8,7 @@ import sys
 import time
 from collections import deque
 from pathlib import Path
+from types import SimpleNamespace
 
 from citydrive.cli.server_commands import add_connect_arguments, connect
 from citydrive.viewer.cameras import CAMERA_KEY_NAME, CAMERA_NAMES
@@ -36,8 +37,9 @@ def register(commands) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Connect, then draw each new tick, and in-between frames while none comes, until the
-    lesson ends or the window closes."""
+    """Connect, then draw each new tick, in-between frames while none comes, the start
+    screen until the candidate starts and the pause screen while the lesson is held, until
+    the lesson ends (then its end screen, until a key) or the window closes."""
     from citydrive.server.remote import lesson_info
     from citydrive.server.stream import RemoteFeed
     from citydrive.viewer.listener import ViewerListener
@@ -55,7 +57,9 @@ def run(args: argparse.Namespace) -> int:
         print("citydrive: error: the server sent no lesson", file=sys.stderr)
         feed.close()
         return 2
-    viewer = ViewerListener(args.out, window=window, camera=args.camera)
+    viewer = ViewerListener(
+        args.out, window=window, camera=args.camera, hold=args.frames is None, watching=True
+    )
     info = lesson_info(hello, client)
     viewer.lesson_started(info)
     frames = 0
@@ -70,9 +74,19 @@ def run(args: argparse.Namespace) -> int:
                     return _finish(viewer, args.screenshot, feed)
             if ticks:
                 pace.tick(ticks[-1].t, time.perf_counter())
-            elif viewer.frame is not None:
+            elif feed.paused_by or viewer.frame is None:
+                at = 0.0 if viewer.frame is None else viewer.frame.t
+                viewer.lesson_paused(at, feed.paused_by)
+            else:
                 viewer.lesson_between(pace.since(time.perf_counter()))
             time.sleep(FRAME_TIME)
+        end = feed.client.end
+        if end is not None:
+            viewer.lesson_ended(
+                SimpleNamespace(
+                    reason=end["reason"], verdict=end.get("verdict"), out_dir=end.get("lesson_dir")
+                )
+            )
     except KeyboardInterrupt:
         pass
     return _finish(viewer, args.screenshot, feed)

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from typing import Any, TextIO
 
 from citydrive.lesson.drills import DRILLS
+from citydrive.rules import verdict_title
 from citydrive.rules.base import LessonFacts
 from citydrive.rules.profile import load_profile
 from citydrive.rules.speeding import SpeedingRule
@@ -132,7 +133,13 @@ def server_line(message: dict[str, Any]) -> str | None:
         return f"paused by {', '.join(who)}" if who else "lesson goes on"
     if kind == "end":
         dropped = f", {message['dropped']} lines dropped" if message["dropped"] else ""
-        return f"lesson over: {message['reason']}{dropped}"
+        line = f"lesson over: {message['reason']}{dropped}"
+        verdict = message.get("verdict")
+        if verdict is not None:
+            line += f"\nverdict: {verdict_title(verdict)}, {verdict['reason']}"
+        if message.get("lesson_dir"):
+            line += f"\nreport in {message['lesson_dir']} (on the server)"
+        return line
     if kind == "ack" and message["cmd"] in ("pause", "resume", "end"):
         return f"server: {message['cmd']} accepted"
     return None

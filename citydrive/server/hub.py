@@ -156,14 +156,26 @@ class Hub:
         self.commands += 1
         return ack_message(cmd, self.last_t)
 
-    def end(self, reason: str, t: float | None, completed: bool | None) -> None:
+    def end(
+        self,
+        reason: str,
+        t: float | None,
+        completed: bool | None,
+        verdict: dict[str, Any] | None = None,
+        lesson_dir: str | None = None,
+    ) -> None:
         """The lesson is over: an end line to each client after what it has queued (its
-        "sent" counts the lines before the queue), then close them."""
+        "sent" counts the lines before the queue), with the verdict and the lesson's folder
+        when known, then close them."""
         if self.ended is None:
             self.ended = reason
         t = self.last_t if t is None else t
         for session in list(self.sessions):
-            session.finish(end_message(reason, t, completed, session.sent, session.dropped))
+            session.finish(
+                end_message(
+                    reason, t, completed, session.sent, session.dropped, verdict, lesson_dir
+                )
+            )
 
     def abort_all(self) -> None:
         """Drop every connection still open."""

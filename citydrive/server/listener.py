@@ -67,6 +67,7 @@ def lesson_summary(info: Any, origin: tuple[float, float, float]) -> dict[str, A
         "car_length": getattr(car, "length", None),
         "car_width": getattr(car, "width", None),
         "engine": getattr(spec, "engine", None),
+        "gearbox": getattr(spec, "gearbox", None),
         "profile": getattr(spec, "profile", None),
         "seed": getattr(spec, "seed", None),
         "network": None if network is None else str(network),
@@ -171,11 +172,19 @@ class ServerListener:
         """End every client's stream with `reason`, close and join the thread."""
         self._shut_down(reason, None, None, timeout)
 
-    def _shut_down(self, reason: str, t: float | None, completed: bool | None, timeout: float):
+    def _shut_down(
+        self,
+        reason: str,
+        t: float | None,
+        completed: bool | None,
+        timeout: float,
+        verdict: dict[str, Any] | None = None,
+        lesson_dir: str | None = None,
+    ):
         thread = self._thread
         if thread is None or self._loop is None or not thread.is_alive():
             return
-        self._hand_over(self._hub.end, reason, t, completed)
+        self._hand_over(self._hub.end, reason, t, completed, verdict, lesson_dir)
         self._hand_over(self._request_stop)
         thread.join(timeout)
 
@@ -205,11 +214,15 @@ class ServerListener:
             self._hand_over(self._hub.paused, t, self._paused_by)
 
     def lesson_ended(self, outcome: Any) -> None:
+        verdict = getattr(outcome, "verdict", None)
+        out_dir = getattr(outcome, "out_dir", None)
         self._shut_down(
             getattr(outcome, "reason", None) or "the lesson ended",
             getattr(outcome, "simulated_seconds", None),
             getattr(outcome, "completed", None),
             timeout=5.0,
+            verdict=None if verdict is None else verdict.to_dict(),
+            lesson_dir=None if out_dir is None else str(out_dir),
         )
 
     # Statistics

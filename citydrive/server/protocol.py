@@ -133,8 +133,18 @@ def pause_message(t: float, paused_by: tuple[str, ...]) -> dict:
     return {"v": VERSION, "type": "pause", "t": t, "paused_by": list(paused_by)}
 
 
-def end_message(reason: str, t: float | None, completed: bool | None, sent: int, dropped: int):
-    """The last line: why the stream ends and what this client got and missed [lines]."""
+def end_message(
+    reason: str,
+    t: float | None,
+    completed: bool | None,
+    sent: int,
+    dropped: int,
+    verdict: dict[str, Any] | None = None,
+    lesson_dir: str | None = None,
+) -> dict:
+    """The last line: why the stream ends, what this client got and missed [lines], the
+    lesson's verdict (its `violations.json` mapping; None if the lesson was not judged) and
+    the server's folder of the lesson, where its report is (None if not known)."""
     return {
         "v": VERSION,
         "type": "end",
@@ -143,6 +153,8 @@ def end_message(reason: str, t: float | None, completed: bool | None, sent: int,
         "completed": completed,
         "sent": sent,
         "dropped": dropped,
+        "verdict": verdict,
+        "lesson_dir": lesson_dir,
     }
 
 

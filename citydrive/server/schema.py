@@ -47,6 +47,17 @@ END = _message(
         "completed": {"type": ["boolean", "null"]},
         "sent": {"type": "integer", "minimum": 0},
         "dropped": {"type": "integer", "minimum": 0},
+        "verdict": {
+            "type": ["object", "null"],
+            "required": ["assessed", "passed", "reason", "counts"],
+            "properties": {
+                "assessed": BOOLEAN,
+                "passed": BOOLEAN,
+                "reason": STRING,
+                "counts": {"type": "object"},
+            },
+        },
+        "lesson_dir": {"type": ["string", "null"]},
     },
 )
 

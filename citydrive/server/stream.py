@@ -201,6 +201,8 @@ class RemoteFeed:
         self._latest: TickReport | None = None
         self._unread: deque[TickReport] = deque(maxlen=keep)
         self._lesson_known = threading.Event()
+        self.paused_by: tuple[str, ...] = ()
+        """Who holds the lesson, from the server's latest pause line (empty: it runs)."""
         if client.hello is not None and client.hello.get("lesson") is not None:
             self._lesson_known.set()
         self._thread = threading.Thread(target=self._read, name="citydrive-feed", daemon=True)
@@ -216,7 +218,10 @@ class RemoteFeed:
                 with self._lock:
                     self._latest = report
                     self._unread.append(report)
+                    self.paused_by = ()
             elif kind != "end":
+                if kind == "pause":
+                    self.paused_by = tuple(message["paused_by"])
                 self.client.others.append(message)
         self._lesson_known.set()  # the stream is over: nobody waits for ever
 

@@ -7,6 +7,7 @@ from typing import Any
 
 from citydrive.viewer.hud_state import Banner
 from citydrive.viewer.next_turn import NextTurn
+from citydrive.viewer.screen_cards import EndCard, StartCard
 
 
 @dataclass(frozen=True)
@@ -29,8 +30,12 @@ class ViewFrame:
     """Who holds the lesson; empty while it runs."""
     title: str = ""
     """The lesson's name."""
-    ended: str | None = None
-    """Why the lesson ended, once it has."""
+    ended: EndCard | None = None
+    """The end screen, once the lesson has ended."""
+    start: StartCard | None = None
+    """The start screen, while the lesson waits to start."""
+    help: tuple[tuple[str, str], ...] = ()
+    """The controls help (F1, and on the pause screen): (what, how) lines; () hides it."""
     speed_limit: float | None = None
     """The limit of the road the car is on (`RoadLimit`) [m/s]."""
     street: str = ""

@@ -113,6 +113,12 @@ def test_events_and_server_lines():
     assert server_line(end_message("time is up", 20.0, True, 200, 3)) == (
         "lesson over: time is up, 3 lines dropped"
     )
+    verdict = {"assessed": True, "passed": False, "reason": "2 serious faults", "counts": {}}
+    assert server_line(end_message("reached the end", 90.0, True, 9, 0, verdict, "/l/1")) == (
+        "lesson over: reached the end\n"
+        "verdict: failed, 2 serious faults\n"
+        "report in /l/1 (on the server)"
+    )
     assert server_line({"type": "ack", "cmd": "message", "t": 1.0}) is None
 
 
@@ -157,7 +163,12 @@ def test_the_console_follows_a_lesson_and_sends_what_is_typed(tmp_path):
     assert len(statuses) == 5
     assert any("message   client:127.0.0.1:" in line for line in out)
     assert any("note      client:127.0.0.1:" in line for line in out)
-    assert out[-1].startswith("lesson over: lesson time of 5 s is up")
+    assert out[-3].startswith("lesson over: lesson time of 5 s is up")
+    assert (
+        out[-2]
+        == "verdict: incomplete, not assessed, the lesson did not reach the end of its route"
+    )
+    assert out[-1] == f"report in {tmp_path} (on the server)"
     events = [e["type"] for tick in log.ticks for e in tick["events"]]
     assert events.count("message") == 1 and events.count("note") == 1
 

@@ -118,6 +118,15 @@ def test_control_lines_validate_against_the_schema():
         error_message("line too long", fatal=False),
         pause_message(3.2, ("client:127.0.0.1:5",)),
         end_message("lesson time of 20 s is up", 20.0, True, 200, 0),
+        end_message(
+            "reached the end of the route",
+            90.0,
+            True,
+            900,
+            0,
+            {"assessed": True, "passed": True, "reason": "no faults", "counts": {"minor": 0}},
+            "/lessons/one",
+        ),
     ):
         assert validate(message) == [], message
     assert set(MESSAGE_TYPES) == {"tick", "hello", "ack", "error", "pause", "end"}

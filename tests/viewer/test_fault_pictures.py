@@ -58,7 +58,7 @@ def test_the_end_screen_says_a_lesson_cut_short_is_not_assessed(tmp_path):
     class Recording(ViewerListener):
         def __init__(self, *args, **kwargs):
             super().__init__(*args, **kwargs)
-            self.ends: list[str] = []
+            self.ends = []
 
         def draw(self, frame):
             super().draw(frame)
@@ -72,5 +72,6 @@ def test_the_end_screen_says_a_lesson_cut_short_is_not_assessed(tmp_path):
         run_lesson(spec, tmp_path, listeners=[viewer])
     finally:
         window.close()
-    assert viewer.ends and viewer.ends[-1].endswith("\nIncomplete, not assessed")
-    assert "is up before the end of the route" in viewer.ends[-1]
+    assert viewer.ends and viewer.ends[-1].verdict == "Incomplete, not assessed"
+    assert "is up before the end of the route" in viewer.ends[-1].reason
+    assert viewer.ends[-1].report == str(tmp_path)

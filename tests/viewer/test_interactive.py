@@ -53,7 +53,7 @@ def test_a_virtual_wheel_drives_a_lesson_to_its_end_through_the_window(tmp_path)
     said: list[str] = []
     spec = find_lesson("first-drive").with_overrides(duration=14.0)
     outcome = run_interactive_lesson(
-        spec, tmp_path, progress=said.append, extra_listeners=[script], speed=None
+        spec, tmp_path, progress=said.append, extra_listeners=[script], speed=None, hold=False
     )
     assert outcome.timed_out and outcome.simulated_seconds == pytest.approx(14.0)
     assert any("Logitech G29" in line and "logitech-g29" in line for line in said)
@@ -110,7 +110,9 @@ def test_keyboard_events_reach_the_driver_and_p_pauses_and_resumes(tmp_path):
         on_pause=[key(pygame.K_p)],
     )
     spec = find_lesson("first-drive").with_overrides(duration=3.0)
-    outcome = run_interactive_lesson(spec, tmp_path, KEYBOARD, extra_listeners=[keys], speed=None)
+    outcome = run_interactive_lesson(
+        spec, tmp_path, KEYBOARD, extra_listeners=[keys], speed=None, hold=False
+    )
     assert outcome.timed_out
     assert {who for _, who in keys.paused} == {("user",)}
     assert all(t == pytest.approx(1.0) for t, _ in keys.paused)
@@ -122,7 +124,9 @@ def test_keyboard_events_reach_the_driver_and_p_pauses_and_resumes(tmp_path):
 def test_closing_the_window_ends_the_lesson(tmp_path):
     keys = _Keys({1.0: [pygame.event.Event(pygame.QUIT)]})
     spec = find_lesson("first-drive").with_overrides(duration=30.0)
-    outcome = run_interactive_lesson(spec, tmp_path, KEYBOARD, extra_listeners=[keys], speed=None)
+    outcome = run_interactive_lesson(
+        spec, tmp_path, KEYBOARD, extra_listeners=[keys], speed=None, hold=False
+    )
     assert outcome.reason == "window closed" and not outcome.completed
     assert outcome.simulated_seconds == pytest.approx(1.0)  # the tick the event came in
 
@@ -131,7 +135,7 @@ def test_escape_ends_the_lesson_in_real_time(tmp_path):
     keys = _Keys({0.5: [key(pygame.K_ESCAPE)]})
     spec = find_lesson("first-drive").with_overrides(duration=30.0)
     began = time.perf_counter()
-    outcome = run_interactive_lesson(spec, tmp_path, KEYBOARD, extra_listeners=[keys])
+    outcome = run_interactive_lesson(spec, tmp_path, KEYBOARD, extra_listeners=[keys], hold=False)
     assert outcome.reason == "window closed"
     assert outcome.simulated_seconds == pytest.approx(0.5)
     assert time.perf_counter() - began >= 0.45  # held to real time
