@@ -38,6 +38,15 @@ SIGNAL_STATE_COLOURS = {
 }
 """SUMO link state -> signal colour name; 'o' (off, blinking) blinks amber."""
 
+ROUTE_LINE = (70, 150, 255)
+"""The lesson route ahead, on the map and chase cameras."""
+ROUTE_ON_ROAD = (74, 84, 108)
+"""The first-person camera's subtle path of the route on the asphalt."""
+STREET_LABEL = (235, 235, 225)
+STREET_LABEL_PLATE = (40, 48, 40)
+POINTER_RING = (250, 250, 250)
+"""The ring of a pointer at the screen's edge to a light or sign off screen."""
+
 EGO_BODY = (0, 205, 255)
 """The learner's car."""
 EGO_WINDSCREEN = (10, 60, 90)

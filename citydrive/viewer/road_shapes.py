@@ -1,5 +1,6 @@
 """The static picture of a network as world-space polygons, without pygame: junction areas,
-lane surfaces, lane markings and stop lines, from `RoadGeometry` (sumolib) shapes and widths.
+lane surfaces, lane markings, stop lines and lane arrows, from `RoadGeometry` (sumolib) shapes
+and widths.
 """
 
 from __future__ import annotations
@@ -9,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from citydrive.viewer.lane_arrows import lane_arrows
 from citydrive.world import link_states
 
 LINE_WIDTH = 0.12
@@ -166,6 +168,7 @@ def _edge_markings(geometry, edge) -> list[StaticShape]:
         ]
     for lane in car:
         shapes += _stop_line(geometry, lane)
+        shapes += [StaticShape("marking", arrow) for arrow in lane_arrows(geometry, lane)]
     return shapes
 
 

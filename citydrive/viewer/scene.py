@@ -1,7 +1,8 @@
 """`SceneRenderer`: the pure drawing core. It draws a `ViewFrame` onto any pygame Surface (a
-window, or an offscreen Surface for pictures and tests) through a camera: the roads, the
-signal lamps, the traffic, the learner's car, the HUD and the pause and end screens. It
-never talks to SUMO."""
+window, or an offscreen Surface for pictures and tests) through a camera: the roads with
+their lane arrows, the route ahead, the junction signs, the signal lamps, the traffic, the
+learner's car, the street names, pointers to lights and signs off screen, the HUD and the
+start, pause and end screens. It never talks to SUMO."""
 
 from __future__ import annotations
 
@@ -14,12 +15,16 @@ from citydrive.viewer.flat_roads import FlatRoads
 from citydrive.viewer.frame import ViewFrame
 from citydrive.viewer.hud import Hud
 from citydrive.viewer.hud_layout import hud_layout
+from citydrive.viewer.junction_signs import junction_signs
 from citydrive.viewer.palette import ROAD_COLOURS
+from citydrive.viewer.plan_overlays import PlanOverlays, draw_route
+from citydrive.viewer.pointers import PointerLayer, TargetFinder
 from citydrive.viewer.road_layer import RoadLayer
 from citydrive.viewer.road_shapes import road_shapes
 from citydrive.viewer.screens import Screens
 from citydrive.viewer.shape_set import ShapeSet
 from citydrive.viewer.signals import SignalLayer, signal_heads
+from citydrive.viewer.street_labels import street_labels
 from citydrive.viewer.text import TextCache
 from citydrive.viewer.vehicles import draw_cars, draw_ego
 from citydrive.world.route_path import RoutePath, path_turn_radius
@@ -51,9 +56,13 @@ class SceneRenderer:
         self.roads = RoadLayer(shapes)
         self.flat_roads = FlatRoads(ShapeSet(shapes, ROAD_COLOURS))
         self.signals = SignalLayer(signal_heads(geometry))
+        signs = junction_signs(geometry)
         self.car_size = (car_length, car_width)
         self.route_path = route_path
         text = TextCache()
+        self.overlays = PlanOverlays(signs, street_labels(geometry), text)
+        self.targets = TargetFinder(self.signals.heads, signs)
+        self.pointers = PointerLayer(text, self.overlays.icons)
         self.hud = Hud(text, redline_rpm)
         self.screens = Screens(text)
 
@@ -77,10 +86,13 @@ class SceneRenderer:
         """Draw `frame` onto `surface` through `camera`, which follows the car."""
         camera.size = surface.get_size()
         camera.follow_frame(frame)
+        layout = hud_layout(camera.size, camera.kind)
         if camera.rotated:
             self.flat_roads.draw(surface, camera)
         else:
             self.roads.draw(surface, camera)
+        draw_route(surface, camera, self.route_path, frame.along)
+        self.overlays.draw_signs(surface, camera)
         snapshot = frame.snapshot
         if snapshot is not None:
             self.signals.draw(surface, camera, snapshot.signals, frame.t)
@@ -95,5 +107,10 @@ class SceneRenderer:
             t=frame.t,
             braking=controls is not None and controls.brake > 0.05,
         )
-        self.hud.draw(surface, frame, hud_layout(camera.size, camera.kind))
+        keep_clear = layout.boxes()
+        self.overlays.draw_labels(surface, camera, keep_clear)
+        origin = camera.to_screen(frame.ego.x, frame.ego.y)
+        placed = [(t, camera.to_screen(t.x, t.y), None) for t in self.targets.targets(snapshot)]
+        self.pointers.draw(surface, placed, origin, keep_clear, frame.t)
+        self.hud.draw(surface, frame, layout)
         self.screens.draw(surface, frame)

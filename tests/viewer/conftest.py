@@ -18,10 +18,11 @@ from citydrive.lesson.loop import run_lesson
 
 @pytest.fixture(scope="session")
 def recorded(tmp_path_factory):
-    """100 s of the signals-and-stops lesson with a harsh brake at 15 s, as the view sees it."""
+    """120 s of the signals-and-stops lesson with a harsh brake at 15 s, as the view sees it
+    (over J14's stop line and up to J11's traffic light)."""
     recorder = Recorder()
     spec = find_lesson("signals-and-stops").with_overrides(
-        duration=100.0, misbehave=("harsh_brake@t=15",)
+        duration=120.0, misbehave=("harsh_brake@t=15",)
     )
     run_lesson(spec, tmp_path_factory.mktemp("recorded"), listeners=[recorder])
     return recorder
