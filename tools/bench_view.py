@@ -1,14 +1,24 @@
-"""Frame time of the pygame view with 300 vehicles in the window (goal: 60 FPS = 16.7 ms).
+"""Frame time of the pygame view with 300 vehicles in view, per camera (goal: 60 FPS =
+16.7 ms).
 
 A real lesson is driven for a minute with the autopilot; each recorded tick is then drawn
-with 300 SUMO-sized cars placed on the lanes inside the window. Timed: the drawing core onto
-an offscreen Surface, and the whole `ViewerListener` tick (events, HUD memory, drawing, flip)
-in a window on SDL's dummy video driver (no GPU: a flip is a memory copy). Road tiles are
-rendered when the camera first reaches them, so cold frames count in the p95. The recorded
-ticks are frozen out of the garbage collector's way (`gc.freeze`), as the view does with a
-lesson's start-up objects.
+with 300 SUMO-sized cars placed on the lanes where the camera sees them (on screen for the
+map and chase cameras; in front of the driver, on screen and within 200 m for the
+first-person camera). Timed: the drawing core onto an offscreen Surface, and the whole
+`ViewerListener` tick (events, HUD memory, drawing, flip) in a window on SDL's dummy video
+driver (no GPU: a flip is a memory copy). Road tiles (map camera) are rendered when the
+camera first reaches them, so cold frames count in the p95. The recorded ticks are frozen
+out of the garbage collector's way (`gc.freeze`), as the view does with a lesson's start-up
+objects. With --json it prints the camera's `mean_ms`, `p95_ms` and `max_ms` of the whole
+tick, and every path's figures under `rows`.
 
-    .venv/bin/python tools/bench_view.py [--vehicles 300] [--seconds 60] [--json]
+With --realtime S it also drives a real-time lesson of S seconds (long mixed, its own
+traffic) in the dummy window with the camera and reports whether its 10 Hz tick kept time
+while the view drew it and its in-between frames: each tick's delay behind its schedule
+(counted from the first tick), and the ticks more than `LATE_MS` late.
+
+    .venv/bin/python tools/bench_view.py [--camera chase|first-person|map] [--vehicles 300]
+        [--seconds 60] [--realtime 30] [--json]
 """
 
 from __future__ import annotations
@@ -16,6 +26,7 @@ from __future__ import annotations
 import argparse
 import gc
 import json
+import math
 import os
 import platform
 import statistics
@@ -34,6 +45,7 @@ import pygame
 from citydrive.lesson.catalogue import find_lesson
 from citydrive.lesson.loop import run_lesson
 from citydrive.viewer.camera import DEFAULT_ZOOM
+from citydrive.viewer.cameras import CAMERA_NAMES
 from citydrive.viewer.frame import ViewFrame
 from citydrive.viewer.listener import ViewerListener
 from citydrive.viewer.road_layer import TILE_SIZE
@@ -43,6 +55,8 @@ from citydrive.world.snapshot import NearbyVehicle
 
 GOAL_MS = 1000.0 / 60.0
 """[ms]"""
+LATE_MS = 10.0
+"""A real-time tick this far behind its schedule counts as late [ms]."""
 
 
 class _Recorder:
@@ -62,30 +76,76 @@ class _Recorder:
         pass
 
 
-def crowded(tick, geometry, lanes, count: int, rng: np.random.Generator):
-    """The tick with `count` cars on lanes inside the window around the ego."""
-    half_w = DEFAULT_SIZE[0] / 2 / DEFAULT_ZOOM
-    half_h = DEFAULT_SIZE[1] / 2 / DEFAULT_ZOOM
-    ego = tick.state
-    near = [
-        lane
-        for lane, (x0, y0, x1, y1) in lanes
-        if x1 > ego.x - half_w
-        and x0 < ego.x + half_w
-        and y1 > ego.y - half_h
-        and y0 < ego.y + half_h
-    ]
+FIRST_PERSON_RANGE = 200.0
+"""First-person: cars are placed at most this far ahead [m]."""
+
+
+def crowded(tick, geometry, lanes, count: int, rng: np.random.Generator, camera):
+    """The tick with `count` cars on lanes the camera (placed for the tick) sees."""
+    width, height = DEFAULT_SIZE
+    x0, y0, x1, y1 = camera.world_rect(0.0)
+    near = [lane for lane, (a, b, c, d) in lanes if c > x0 and a < x1 and d > y0 and b < y1]
     cars = []
-    while len(cars) < count and near:
+    tries = 0
+    while len(cars) < count and near and tries < 200 * count:
+        tries += 1
         lane = near[rng.integers(len(near))]
         x, y, heading = geometry.lane_pose(lane, rng.uniform(0, geometry.lane(lane).length))
-        if abs(x - ego.x) < half_w and abs(y - ego.y) < half_h:
+        if camera.kind == "first-person":
+            seen = camera.to_screen(x, y, 0.7)
+            far = math.hypot(x - camera.eye[0], y - camera.eye[1]) > FIRST_PERSON_RANGE
+            if seen is None or far:
+                continue
+        else:
+            seen = camera.to_screen(x, y)
+        if 0 <= seen[0] < width and 0 <= seen[1] < height:
             cars.append(
                 NearbyVehicle(
                     f"bg{len(cars)}", x, y, heading, 10.0, 4.5, 1.8, 8 * (len(cars) % 5 == 0)
                 )
             )
     return replace(tick, snapshot=replace(tick.snapshot, nearby=tuple(cars)))
+
+
+class _TickClock:
+    """Notes when each tick reaches the listeners (wall time)."""
+
+    def __init__(self):
+        self.arrivals: list[tuple[float, float]] = []
+
+    def lesson_started(self, info):
+        pass
+
+    def lesson_tick(self, tick):
+        self.arrivals.append((tick.t, time.perf_counter()))
+
+    def lesson_paused(self, t, paused_by):
+        pass
+
+    def lesson_ended(self, outcome):
+        pass
+
+
+def realtime(camera: str, seconds: float) -> dict:
+    """A real-time lesson drawn in the dummy window: ticks, in-between frames, frames a
+    second, each tick's delay behind schedule [ms]."""
+    clock = _TickClock()
+    spec = find_lesson("long-mixed").with_overrides(duration=seconds)
+    window = Window(DEFAULT_SIZE)
+    viewer = ViewerListener(None, window=window, camera=camera)
+    with TemporaryDirectory() as scratch:
+        run_lesson(spec, Path(scratch), listeners=[clock, viewer], speed=1.0)
+    window.close()
+    (t0, w0), w1 = clock.arrivals[0], clock.arrivals[-1][1]
+    delays = [(w - w0 - (t - t0)) * 1000.0 for t, w in clock.arrivals]
+    return {
+        "ticks": len(clock.arrivals),
+        "frames_between": viewer.frames_between,
+        "fps": (len(clock.arrivals) + viewer.frames_between) / (w1 - w0),
+        "max_delay_ms": max(delays),
+        "late_ticks": sum(d > LATE_MS for d in delays),
+        "late_ms": LATE_MS,
+    }
 
 
 def lane_boxes(geometry) -> list[tuple[str, tuple[float, float, float, float]]]:
@@ -114,8 +174,12 @@ def summary(name: str, times: list[float]) -> dict:
 def main() -> int:
     """Print the frame times as Markdown (or JSON)."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--camera", choices=CAMERA_NAMES, default="map")
     parser.add_argument("--vehicles", type=int, default=300)
     parser.add_argument("--seconds", type=float, default=60.0, help="lesson time drawn [s]")
+    parser.add_argument(
+        "--realtime", type=float, help="also drive a real-time lesson this long [s]"
+    )
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
 
@@ -124,21 +188,26 @@ def main() -> int:
     with TemporaryDirectory() as scratch:
         run_lesson(spec, Path(scratch), listeners=[recorder])
     info = recorder.info
+
+    began = time.perf_counter()
+    renderer = SceneRenderer.for_lesson(info)
+    setup_ms = (time.perf_counter() - began) * 1000.0
+    pygame.display.init()
     rng = np.random.default_rng(7)
     boxes = lane_boxes(info.geometry)
-    ticks = [crowded(t, info.geometry, boxes, args.vehicles, rng) for t in recorder.ticks]
+    placing = renderer.camera(DEFAULT_SIZE, kind=args.camera)
+    ticks = []
+    for tick in recorder.ticks:
+        placing.follow_frame(ViewFrame(tick.t, tick.state, tick.snapshot))
+        ticks.append(crowded(tick, info.geometry, boxes, args.vehicles, rng, placing))
     shown = statistics.mean(len(t.snapshot.nearby) for t in ticks)
     # 600 recorded ticks of 300 cars are 180 000 objects a real lesson never holds; frozen,
     # the garbage collector leaves them alone (as the view freezes the lesson's start-up)
     gc.collect()
     gc.freeze()
 
-    began = time.perf_counter()
-    renderer = SceneRenderer.for_lesson(info)
-    setup_ms = (time.perf_counter() - began) * 1000.0
-    pygame.display.init()
     offscreen = pygame.Surface(DEFAULT_SIZE)
-    camera = renderer.camera(DEFAULT_SIZE)
+    camera = renderer.camera(DEFAULT_SIZE, kind=args.camera)
     core = []
     for tick in ticks:
         frame = ViewFrame(tick.t, tick.state, tick.snapshot, tick.controls, title=spec.name)
@@ -148,7 +217,7 @@ def main() -> int:
     tiles = renderer.roads.tiles_rendered
 
     window = Window(DEFAULT_SIZE)
-    viewer = ViewerListener(None, window=window)
+    viewer = ViewerListener(None, window=window, camera=args.camera)
     viewer.lesson_started(info)
     full = []
     for tick in ticks:
@@ -161,20 +230,40 @@ def main() -> int:
         summary("drawing core, offscreen Surface", core),
         summary("ViewerListener tick, dummy window + flip", full),
     ]
+    gc.unfreeze()
+    paced = None if args.realtime is None else realtime(args.camera, args.realtime)
     if args.json:
-        print(json.dumps({"rows": rows, "vehicles": shown, "tiles": tiles}, indent=2))
+        whole = rows[1]
+        print(
+            json.dumps(
+                {
+                    "camera": args.camera,
+                    "mean_ms": whole["mean_ms"],
+                    "p95_ms": whole["p95_ms"],
+                    "max_ms": whole["max_ms"],
+                    "goal_ms": GOAL_MS,
+                    "rows": rows,
+                    "vehicles": shown,
+                    "tiles": tiles,
+                    "size": list(DEFAULT_SIZE),
+                    "realtime": paced,
+                },
+                indent=2,
+            )
+        )
         return 0
     print(
-        f"## View frame time, {shown:.0f} vehicles in a {DEFAULT_SIZE[0]}x{DEFAULT_SIZE[1]} window"
+        f"## View frame time, {args.camera} camera, {shown:.0f} vehicles in view, "
+        f"{DEFAULT_SIZE[0]}x{DEFAULT_SIZE[1]}"
     )
     print()
     print(
         f"{platform.processor() or platform.machine()}, {os.cpu_count()} CPUs, Python "
         f"{platform.python_version()}, pygame {pygame.version.ver} (SDL "
         f"{'.'.join(map(str, pygame.get_sdl_version()))}), video driver "
-        f"{os.environ['SDL_VIDEODRIVER']}; {len(ticks)} ticks of '{spec.name}' at "
-        f"{DEFAULT_ZOOM:g} px/m; renderer set-up {setup_ms:.0f} ms; {tiles} road tiles of "
-        f"{TILE_SIZE} px rendered on the way."
+        f"{os.environ['SDL_VIDEODRIVER']}; {len(ticks)} ticks of '{spec.name}'; renderer "
+        f"set-up {setup_ms:.0f} ms; {tiles} road tiles of {TILE_SIZE} px rendered on the way "
+        f"(map camera at {DEFAULT_ZOOM:g} px/m)."
     )
     print()
     print("| path | frames | mean [ms] | p95 [ms] | max [ms] (frame) | FPS (1/mean) | 60 FPS |")
@@ -184,6 +273,14 @@ def main() -> int:
         print(
             f"| {row['path']} | {row['frames']} | {row['mean_ms']:.2f} | {row['p95_ms']:.2f} | "
             f"{row['max_ms']:.1f} ({row['slowest_frame']}) | {row['fps']:.0f} | {ok} |"
+        )
+    if paced is not None:
+        print()
+        print(
+            f"Real-time lesson, {args.realtime:g} s: {paced['ticks']} ticks and "
+            f"{paced['frames_between']} in-between frames, {paced['fps']:.1f} frames a second; "
+            f"largest delay of a tick behind schedule {paced['max_delay_ms']:.1f} ms, "
+            f"{paced['late_ticks']} ticks more than {LATE_MS:g} ms late."
         )
     return 0
 

@@ -120,7 +120,18 @@ SOURCED_FIELDS: dict[str, dict[str, _Number | _Choice]] = {
 }
 """Added values, grouped by section; each is written as ``{value: ..., source: ...}``."""
 
+DRIVER_VIEW_FIELDS: dict[str, _Number] = {
+    "eye_height_m": _Number(0.5, 4.0, "m"),
+    "fov_deg": _Number(30.0, 120.0, "deg"),
+}
+"""The optional `driver_view` section: the driver's eye above the road and the first-person
+camera's horizontal field of view, each ``{value: ..., source: ...}``."""
+DRIVER_VIEW_DEFAULTS = {"eye_height_m": 1.2, "fov_deg": 70.0}
+"""What a car file without them gets: a saloon's eye height, a monitor's usual field of
+view."""
+
 TOP_LEVEL_KEYS = ("model", "table1", *SOURCED_FIELDS, "reference")
+OPTIONAL_TOP_LEVEL_KEYS = ("driver_view",)
 
 
 def cars_directory() -> Path:
@@ -188,7 +199,7 @@ def load_cars(directory: Path | None = None) -> list[CarSpec]:
 def parse_car(document: Any, path: Path) -> CarSpec:
     """Validate a parsed car document and build its `CarSpec`."""
     reader = _Reader(path)
-    top = reader.mapping(document, None, TOP_LEVEL_KEYS, optional=())
+    top = reader.mapping(document, None, TOP_LEVEL_KEYS, optional=OPTIONAL_TOP_LEVEL_KEYS)
     model = top["model"]
     if not isinstance(model, str) or not model.strip():
         raise CarFileError(path, "model", "the make and model as text", model)
@@ -208,6 +219,12 @@ def parse_car(document: Any, path: Path) -> CarSpec:
 
     top_speed, times, reference_sources = reader.reference(top["reference"])
     sources.update(reference_sources)
+    view = dict(DRIVER_VIEW_DEFAULTS)
+    if "driver_view" in top:
+        block = reader.mapping(top["driver_view"], "driver_view", (), tuple(DRIVER_VIEW_FIELDS))
+        for key, value in block.items():
+            view[key], source = reader.sourced(value, f"driver_view.{key}", DRIVER_VIEW_FIELDS[key])
+            sources[f"driver_view.{key}"] = source
 
     car = CarSpec(
         name=path.stem,
@@ -243,6 +260,8 @@ def parse_car(document: Any, path: Path) -> CarSpec:
         top_speed_reference=None if top_speed is None else top_speed * KMH,
         reference_times=times,
         sources=sources,
+        eye_height=view["eye_height_m"],
+        field_of_view=math.radians(view["fov_deg"]),
     )
     for key, expected, ok in _consistency_checks(car):
         if not ok:

@@ -13,6 +13,10 @@ RPM_TO_RAD_PER_S = 2.0 * math.pi / 60.0
 INCH = 0.0254
 """One inch [m]."""
 
+NOT_PHYSICS = ("sources", "eye_height", "field_of_view")
+"""`CarSpec` fields that do not change how the car moves (where its values come from, and
+the driver's view)."""
+
 
 @dataclass(frozen=True)
 class CarSpec:
@@ -87,6 +91,10 @@ class CarSpec:
     """Published 0-to-N km/h times [s] keyed by N, or None where none were found."""
     sources: Mapping[str, str] = field(default_factory=dict)
     """Where each value beyond Table 1 comes from, keyed by its path in the car file."""
+    eye_height: float = 1.2
+    """The driver's eye above the road [m] (the first-person camera)."""
+    field_of_view: float = math.radians(70.0)
+    """The first-person camera's horizontal field of view [rad]."""
 
     @property
     def cg_to_front_axle(self) -> float:

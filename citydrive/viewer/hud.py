@@ -163,7 +163,10 @@ class Hud:
     def _street(self, surface: pygame.Surface, street: str, layout: HudLayout) -> None:
         line = self.text.render(street, 24, palette.HUD_TEXT, True)
         box = line.get_rect().inflate(20, 8)
-        box.midbottom = (surface.get_width() // 2, layout.banner.top - 6)
+        if layout.mirror is None:  # below the car
+            box.midbottom = (surface.get_width() // 2, layout.banner.top - 6)
+        else:  # under the mirror and the banner, in the sky
+            box.midtop = (surface.get_width() // 2, layout.banner.bottom + 6)
         pygame.draw.rect(surface, palette.HUD_PANEL, box, border_radius=6)
         surface.blit(line, line.get_rect(center=box.center))
 

@@ -9,6 +9,7 @@ ROAD_COLOURS = {
     "asphalt": (62, 62, 66),
     "sidewalk": (150, 148, 140),
     "bike": (140, 84, 80),
+    "kerb": (168, 166, 158),
     "marking": (232, 232, 226),
     "stop_line": (246, 246, 240),
 }
@@ -63,6 +64,18 @@ VEHICLE_BODIES = (
 """Other cars, picked by id."""
 VEHICLE_WINDSCREEN = (28, 34, 44)
 BRAKE_LIGHT = (255, 30, 30)
+TAIL_LIGHT = (120, 16, 20)
+"""A tail lamp not braking (first-person)."""
+HEADLIGHT = (250, 246, 220)
+SKY_TOP = (96, 150, 214)
+SKY_HORIZON = (190, 214, 236)
+"""The first-person sky, from its top down to the horizon."""
+EGO_BONNET = (0, 120, 155)
+"""The learner's bonnet seen from the driver's seat."""
+DASHBOARD = (30, 32, 38)
+POST = (70, 72, 76)
+"""Posts of signs and traffic lights; the back of a sign."""
+SIGNAL_HOUSING = (28, 30, 32)
 INDICATOR_LIGHT = (255, 170, 0)
 
 SEVERITY_COLOURS = {

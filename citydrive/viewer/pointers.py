@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import pygame
 
+from citydrive.rules.book import COMFORT_DECELERATION, RED_AHEAD_MARGIN
 from citydrive.viewer.palette import HUD_PANEL, HUD_TEXT, POINTER_RING, SIGNAL_OUTLINE
 from citydrive.viewer.signals import lamp_colour
 
@@ -18,8 +19,19 @@ EDGE_INSET = 34
 """Pointers stand this far inside the screen's edge [px]."""
 RADIUS = 16
 """[px]"""
-RANGE = 250.0
-"""Lights and signs farther along the road than this get no pointer [m]."""
+MIN_RANGE = 60.0
+"""Lights and signs get a pointer from this far along the road [m] ..."""
+RANGE_TIME = 8.0
+"""... or from this long ahead at the car's speed [s] ..."""
+ADVICE_SHARE = 1.2
+"""... or from this share more than the distance at which the red-light advice fires
+(`rules.book`), whichever is farthest."""
+
+
+def pointer_range(speed: float) -> float:
+    """How far ahead [m] lights and signs are pointed at, at `speed` [m/s]."""
+    advice = RED_AHEAD_MARGIN * speed * speed / (2 * COMFORT_DECELERATION)
+    return max(MIN_RANGE, RANGE_TIME * abs(speed), ADVICE_SHARE * advice)
 
 
 @dataclass(frozen=True)
@@ -47,18 +59,19 @@ class TargetFinder:
 
     def targets(self, snapshot) -> list[Target]:
         """The next signal on the route and the sign at the next stop line, if within
-        `RANGE`."""
+        `pointer_range`."""
         if snapshot is None:
             return []
         found = []
+        reach = pointer_range(snapshot.ego.speed)
         signal = snapshot.next_signal
         head = None if signal is None else self.heads.get((signal.tls_id, signal.link_index))
-        if head is not None and signal.distance <= RANGE:
+        if head is not None and signal.distance <= reach:
             found.append(Target("signal", head.x, head.y, signal.distance, signal.state))
         stop = snapshot.next_stop
         if stop is not None and not stop.tls_id:
             sign = self.signs.get((snapshot.edge_id, stop.junction_id))
-            if sign is not None and stop.distance <= RANGE:
+            if sign is not None and stop.distance <= reach:
                 found.append(Target(sign.kind, sign.x, sign.y, stop.distance))
         return found
 

@@ -13,6 +13,8 @@ import numpy as np
 from citydrive.viewer.lane_arrows import lane_arrows
 from citydrive.world import link_states
 
+KERB_WIDTH = 0.3
+"""The kerb along a road's outer edges [m]."""
 LINE_WIDTH = 0.12
 """Lane and edge lines [m]."""
 EDGE_LINE_INSET = 0.25
@@ -37,7 +39,7 @@ class StaticShape:
     """One filled polygon of the road layer."""
 
     kind: str
-    """'junction', 'asphalt', 'sidewalk', 'bike', 'marking' or 'stop_line'."""
+    """'junction', 'asphalt', 'sidewalk', 'bike', 'kerb', 'marking' or 'stop_line'."""
     points: np.ndarray
     """(n, 2) outline [m]."""
 
@@ -128,6 +130,7 @@ def road_shapes(geometry) -> list[StaticShape]:
         if len(outline) >= 3:
             areas.append(StaticShape("junction", outline))
     surfaces: list[StaticShape] = []
+    kerbs: list[StaticShape] = []
     marks: list[StaticShape] = []
     for edge in net.getEdges(withInternal=True):
         if edge.getFunction() in ("walkingarea", "crossing"):
@@ -138,8 +141,26 @@ def road_shapes(geometry) -> list[StaticShape]:
                 width = float(lane.getWidth())
                 surfaces.append(StaticShape(_lane_kind(lane), band(shape, width / 2, -width / 2)))
         if edge.getFunction() == "":
+            kerbs += _kerbs(edge)
             marks += _edge_markings(geometry, edge)
-    return areas + surfaces + marks
+    return areas + surfaces + kerbs + marks
+
+
+def _kerbs(edge) -> list[StaticShape]:
+    """Kerbs along the right edge of an edge's car lanes, and along the left where no road
+    runs the other way beside it."""
+    car = [
+        lane for lane in edge.getLanes() if lane.allows("passenger") and len(lane.getShape()) >= 2
+    ]
+    if not car:
+        return []
+    first, last = car[0], car[-1]
+    half = first.getWidth() / 2
+    kerbs = [StaticShape("kerb", band(np.array(first.getShape()), -half, -half - KERB_WIDTH))]
+    if _opposite(edge) is None:
+        half = last.getWidth() / 2
+        kerbs.append(StaticShape("kerb", band(np.array(last.getShape()), half + KERB_WIDTH, half)))
+    return kerbs
 
 
 def _edge_markings(geometry, edge) -> list[StaticShape]:

@@ -3,6 +3,7 @@ errors for every kind of bad file."""
 
 from __future__ import annotations
 
+import math
 import shutil
 from pathlib import Path
 
@@ -10,7 +11,7 @@ import pytest
 import yaml
 
 from citydrive.cars import CarFileError, car_names, cars_directory, load_car, load_cars
-from citydrive.cars.loader import SOURCED_FIELDS
+from citydrive.cars.loader import DRIVER_VIEW_DEFAULTS, SOURCED_FIELDS
 
 # The paper's Table 1, row by row: gears 1-5, x_d, n, wheel [in], mass [kg], C_d, torque [Nm], rpm.
 PAPER_TABLE_1 = {
@@ -79,6 +80,19 @@ def test_adding_a_car_is_adding_a_file(tmp_path):
     assert load_car(tmp_path / "my-civic.yaml").mass == 1096
 
 
+def test_the_driver_view_is_read_with_defaults_when_absent(tmp_path):
+    civic = load_car("civic")
+    assert civic.eye_height == DRIVER_VIEW_DEFAULTS["eye_height_m"]
+    assert civic.field_of_view == pytest.approx(math.radians(DRIVER_VIEW_DEFAULTS["fov_deg"]))
+    view = {
+        "eye_height_m": {"value": 1.5, "source": "a van's seat"},
+        "fov_deg": {"value": 90, "source": "a wide screen"},
+    }
+    car = load_car(_write_modified(tmp_path, lambda d: d.update(driver_view=view)))
+    assert car.eye_height == 1.5 and car.field_of_view == pytest.approx(math.pi / 2)
+    assert car.sources["driver_view.fov_deg"] == "a wide screen"
+
+
 def _write_modified(tmp_path: Path, change) -> Path:
     document = yaml.safe_load((cars_directory() / "civic.yaml").read_text())
     change(document)
@@ -88,6 +102,24 @@ def _write_modified(tmp_path: Path, change) -> Path:
 
 
 BAD_FILES = [
+    (
+        "bad eye height",
+        lambda d: d.update(driver_view={"eye_height_m": {"value": 12, "source": "x"}}),
+        "driver_view.eye_height_m.value",
+        "<= 4",
+    ),
+    (
+        "field of view without source",
+        lambda d: d.update(driver_view={"fov_deg": {"value": 70}}),
+        "driver_view.fov_deg.source",
+        "present",
+    ),
+    (
+        "unknown driver view key",
+        lambda d: d.update(driver_view={"seat_colour": {"value": 1, "source": "x"}}),
+        "driver_view.seat_colour",
+        "no such key",
+    ),
     ("missing key", lambda d: d["table1"].pop("mass_kg"), "table1.mass_kg", "present"),
     (
         "unknown key",

@@ -116,9 +116,8 @@ def test_the_hud_keeps_the_road_ahead_clear(size, kind):
         assert pygame.Rect((0, 0), size).contains(box), box
 
 
-def test_in_the_chase_view_the_hud_draws_nothing_over_the_road_ahead(
-    renderer, recorded, monkeypatch
-):
+@pytest.mark.parametrize("kind", ["chase", "first-person"])
+def test_the_hud_draws_nothing_over_the_road_ahead(renderer, recorded, monkeypatch, kind):
     # a frame with every part of the HUD showing: banner, messages, next turn, limit
     from citydrive.viewer.hud_state import Banner
 
@@ -135,13 +134,12 @@ def test_in_the_chase_view_the_hud_draws_nothing_over_the_road_ahead(
         speed_limit=13.89,
         street="Market Street South",
     )
-    with_hud, camera = draw(renderer, frame, "chase")
+    with_hud, camera = draw(renderer, frame, kind)
     monkeypatch.setattr(renderer.hud, "draw", lambda *args: None)
-    without, _ = draw(renderer, frame, "chase", camera)
-    assert with_hud.get_at(hud_layout(SIZE, "chase").panel.center) != without.get_at(
-        hud_layout(SIZE, "chase").panel.center
-    )
-    road = hud_layout(SIZE, "chase").road_ahead
+    without, _ = draw(renderer, frame, kind, camera)
+    layout = hud_layout(SIZE, kind)
+    assert with_hud.get_at(layout.panel.center) != without.get_at(layout.panel.center)
+    road = layout.road_ahead
     changed = [
         (x, y)
         for x in range(road.left, road.right, 4)

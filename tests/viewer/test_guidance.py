@@ -139,13 +139,13 @@ def test_lights_and_signs_the_advice_could_speak_about_are_seen_or_pointed_at(
             assert visible(point, SIZE, keep_clear) or target in pointed, (tick.t, target)
             checked.add(target.kind)
     assert checked == {"signal", "stop"}
-    # far off to the side, the light is pointed at from the screen's edge
+    # turned away from it, the light is pointed at from the screen's edge
     tick = next(
         t
         for t in recorded.ticks
-        if t.snapshot.next_signal is not None and t.snapshot.next_signal.distance < 200
+        if t.snapshot.next_signal is not None and t.snapshot.next_signal.distance < 60
     )
-    state = replace(tick.state, heading=tick.state.heading + math.pi / 2)
+    state = replace(tick.state, heading=tick.state.heading + math.pi)
     draw(renderer, ViewFrame(tick.t, state, tick.snapshot), kind, zoom=16.0)
     if kind == "chase":
         assert [t.kind for t in renderer.pointers.pointed] == ["signal"]

@@ -91,5 +91,5 @@ def test_v_switches_camera_while_driving(viewer, recorded):
     for k in range(3):
         post(key(pygame.K_v))
         listener.lesson_tick(recorded.ticks[20 + k])
-        seen.append(listener.camera_name)
+        seen.append(listener.camera.kind)
     assert seen == ["chase", "first-person", "map"]

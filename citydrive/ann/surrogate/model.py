@@ -28,7 +28,7 @@ from citydrive.ann.nn.network import FeedForwardNetwork
 from citydrive.ann.surrogate.features import FEATURE_NAMES, OUTPUT_NAMES
 from citydrive.cars.loader import car_names as car_list
 from citydrive.cars.loader import load_car
-from citydrive.cars.spec import CarSpec
+from citydrive.cars.spec import NOT_PHYSICS, CarSpec
 from citydrive.physics.reference import PhysicsEngine
 from citydrive.physics.types import Controls, VehicleState
 
@@ -111,11 +111,11 @@ def physics_fingerprint(
 
 
 def cars_fingerprint(car_names: Sequence[str] | None = None) -> str:
-    """sha256 over the values (not the file bytes: comments and sources do not count) of the
-    cars of `car_names` (default: the shipped cars)."""
+    """sha256 over the values that move the car (not the file bytes: comments, sources and
+    the driver's view do not count) of the cars of `car_names` (default: the shipped cars)."""
     chunks = []
     for car in _trained(car_names):
-        values = {k: v for k, v in dataclasses.asdict(car).items() if k != "sources"}
+        values = {k: v for k, v in dataclasses.asdict(car).items() if k not in NOT_PHYSICS}
         chunks.append((car.name, json.dumps(values, sort_keys=True, default=str).encode()))
     return _digest(chunks)
 
