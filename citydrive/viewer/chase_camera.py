@@ -12,9 +12,9 @@ from citydrive.viewer.hud_layout import car_anchor
 
 LOOK_AHEAD_TIME = 5.0
 """The screen shows the road this long ahead at the car's speed [s]."""
-MIN_LOOK_AHEAD = 30.0
-"""... and never less than this [m]."""
-ZOOM_RANGE = (2.0, 14.0)
+MIN_LOOK_AHEAD = 80.0
+"""... and never less than this (a junction's approach) [m]."""
+ZOOM_RANGE = (2.0, 12.0)
 """[px/m]"""
 HEADING_LAG = 0.25
 """Time constant of the camera's turning after the car [s]."""

@@ -1,0 +1,78 @@
+"""Screenshots of the view through each camera on the artificial city, for the README.
+
+Drives the long mixed lesson with the autopilot (with its own traffic) to a moment near a
+junction, then draws that tick through the chase, first-person and map cameras in a
+1280 x 720 window on SDL's dummy driver (the chase camera's look-ahead and the in-between
+smoothing settled over the ticks before it) and saves each, scaled to 800 x 450, as
+`docs/view-<camera>.png`.
+
+    .venv/bin/python tools/view_screenshots.py [--at 92] [--out docs]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+from pathlib import Path
+from tempfile import TemporaryDirectory
+
+os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
+os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
+os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
+
+import pygame
+
+from citydrive.lesson.catalogue import find_lesson
+from citydrive.lesson.loop import run_lesson
+from citydrive.viewer.cameras import CAMERA_NAMES
+from citydrive.viewer.listener import ViewerListener
+from citydrive.viewer.window import DEFAULT_SIZE, Window
+
+SHOT_SIZE = (800, 450)
+"""[px]"""
+
+
+class _Recorder:
+    def __init__(self):
+        self.info, self.ticks = None, []
+
+    def lesson_started(self, info):
+        self.info = info
+
+    def lesson_tick(self, tick):
+        self.ticks.append(tick)
+
+    def lesson_paused(self, t, paused_by):
+        pass
+
+    def lesson_ended(self, outcome):
+        pass
+
+
+def main() -> int:
+    """Save one screenshot per camera."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--at", type=float, default=92.0, help="lesson time pictured [s]")
+    parser.add_argument("--out", type=Path, default=Path("docs"))
+    args = parser.parse_args()
+    recorder = _Recorder()
+    spec = find_lesson("long-mixed").with_overrides(duration=args.at)
+    with TemporaryDirectory() as scratch:
+        run_lesson(spec, Path(scratch), listeners=[recorder])
+    args.out.mkdir(parents=True, exist_ok=True)
+    window = Window(DEFAULT_SIZE)
+    for camera in CAMERA_NAMES:
+        viewer = ViewerListener(None, window=window, camera=camera)
+        viewer.lesson_started(recorder.info)
+        for tick in recorder.ticks[-100:]:
+            viewer.lesson_tick(tick)
+        shot = pygame.transform.smoothscale(viewer.surface, SHOT_SIZE)
+        path = args.out / f"view-{camera}.png"
+        pygame.image.save(shot, str(path))
+        print(path)
+    window.close()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
