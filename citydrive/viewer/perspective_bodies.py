@@ -37,7 +37,10 @@ CABIN = (-0.3, 0.18, 0.86)
 """The cabin: from/to along the car as shares of its length from its centre, and its share
 of the car's width [-]."""
 DETAIL_RANGE = 80.0
-"""Farther vehicles are drawn without cabin, shadow and lamps other than brake lights [m]."""
+"""Farther vehicles are drawn without cabin and lamps other than brake lights [m] ..."""
+BLOCK_RANGE = 120.0
+"""... and farther still as one block: the rectangle their body covers on screen (a few
+pixels either way) in the colour of its end facing the eye [m]."""
 RANGE = 250.0
 """Vehicles farther than this are not drawn [m]."""
 BLINK_PERIOD = 0.8
@@ -94,7 +97,16 @@ class BodyBatch:
         self.clipped = clipped.tolist()
         """Per vehicle: some corner lies behind the near plane (drawn clipped, no lamps)."""
         detailed = distance < DETAIL_RANGE
+        block = (distance >= BLOCK_RANGE) & ~clipped
+        self.blocks = _blocks(screen, block).tolist()
+        """Per vehicle: the screen rectangle (left, top, width, height) it is drawn as far
+        away, or [0, 0, 0, 0] where it is drawn face by face [px]."""
+        self.block_inks = [
+            FACE_INKS[c * 10 + (0 if rear else 1)]
+            for c, rear in zip(colours.tolist(), shows[:, 0, 0].tolist(), strict=True)
+        ]
         drawn = shows.copy()
+        drawn[block] = False
         drawn[:, 0, 4] &= detailed  # the top of a far body is a sliver
         drawn[:, 1, :] &= (detailed & ~long)[:, None]  # far or long: no cabin
         self.drawn = drawn
@@ -114,6 +126,15 @@ class BodyBatch:
         self.lamp_starts = np.searchsorted(lamp_vehicle, np.arange(count + 1)).tolist()
         self.long = long.tolist()
         self.colours = colours.tolist()
+
+
+def _blocks(screen: np.ndarray, block: np.ndarray) -> np.ndarray:
+    """(n, 4) screen rectangles of the body boxes of the vehicles marked `block`, zeros for
+    the others [px]."""
+    body = screen[:, 0]
+    low, high = body.min(axis=1), body.max(axis=1)
+    rects = np.concatenate([low, np.maximum(high - low, 1.0)], axis=1)
+    return np.where(block[:, None], _pixels(rects), 0)
 
 
 def _pixels(points: np.ndarray) -> np.ndarray:
@@ -257,6 +278,9 @@ def draw_body(surface: pygame.Surface, batch: BodyBatch, k: int) -> None:
     if batch.clipped[k]:
         _clipped(surface, batch, k)
         return
+    block = batch.blocks[k]
+    if block[2]:
+        pygame.draw.rect(surface, batch.block_inks[k], block)
     polygon = pygame.draw.polygon
     faces, inks = batch.faces, batch.face_inks
     for i in range(batch.face_starts[k], batch.face_starts[k + 1]):

@@ -59,11 +59,12 @@ class PerspectiveGround:
         if not len(candidates):
             self._route(surface, camera, path, along)
             return
-        starts = shapes.starts
-        right, up, forward = camera.camera_frame(shapes.points, self._ground)
-        ahead = np.maximum(forward, NEAR)
-        u, v = camera.project(right, up, ahead)
-        first = starts[:-1]
+        # only the candidates' points go to the camera: their outlines, end to end
+        counts = shapes.starts[candidates + 1] - shapes.starts[candidates]
+        first = np.cumsum(counts) - counts
+        picked = np.arange(counts.sum()) + np.repeat(shapes.starts[candidates] - first, counts)
+        right, up, forward = camera.camera_frame(shapes.points[picked], self._ground[picked])
+        u, v = camera.project(right, up, np.maximum(forward, NEAR))
         d_min = np.minimum.reduceat(forward, first)
         d_max = np.maximum.reduceat(forward, first)
         spread = np.tan(camera.field_of_view / 2) * 1.05
@@ -72,22 +73,22 @@ class PerspectiveGround:
         area = (np.maximum.reduceat(u, first) - np.minimum.reduceat(u, first)) * (
             np.maximum.reduceat(v, first) - np.minimum.reduceat(v, first)
         )
-        keep = np.zeros(len(shapes), dtype=bool)
-        keep[candidates] = True
-        keep &= (d_max > NEAR) & (d_min < far) & ~left_out & ~right_out
-        keep &= ~(self.is_mark & (d_min > MARKING_FAR))
+        keep = (d_max > NEAR) & (d_min < far) & ~left_out & ~right_out
+        keep &= ~(self.is_mark[candidates] & (d_min > MARKING_FAR))
         keep &= (area >= MIN_AREA) | (d_min < NEAR)
-        clipped = d_min < NEAR
+        clipped = (d_min < NEAR).tolist()
         colours = shapes.colours
         polygon = pygame.draw.polygon
         screen = np.stack([u, v], axis=1)
+        ends = (first + counts).tolist()
+        starts = first.tolist()
         route_drawn = False
-        for k in np.flatnonzero(keep).tolist():
+        for j, k in zip(np.flatnonzero(keep).tolist(), candidates[keep].tolist(), strict=True):
             if not route_drawn and k >= self.first_mark:
                 self._route(surface, camera, path, along)
                 route_drawn = True
-            a, b = starts[k], starts[k + 1]
-            if clipped[k]:
+            a, b = starts[j], ends[j]
+            if clipped[j]:
                 corners = clip_near(right[a:b], up[a:b], forward[a:b])
                 if len(corners) < 3:
                     continue
