@@ -78,11 +78,15 @@ class _Recorder:
 
 FIRST_PERSON_RANGE = 200.0
 """First-person: cars are placed at most this far ahead [m]."""
+CLEAR_OF_EGO = 8.0
+"""Cars are placed at least this far from the learner's car (never on or in it) [m]."""
 
 
 def crowded(tick, geometry, lanes, count: int, rng: np.random.Generator, camera):
-    """The tick with `count` cars on lanes the camera (placed for the tick) sees."""
+    """The tick with `count` cars on lanes the camera (placed for the tick) sees, none on the
+    learner's car."""
     width, height = DEFAULT_SIZE
+    ego = tick.state
     x0, y0, x1, y1 = camera.world_rect(0.0)
     near = [lane for lane, (a, b, c, d) in lanes if c > x0 and a < x1 and d > y0 and b < y1]
     cars = []
@@ -91,6 +95,8 @@ def crowded(tick, geometry, lanes, count: int, rng: np.random.Generator, camera)
         tries += 1
         lane = near[rng.integers(len(near))]
         x, y, heading = geometry.lane_pose(lane, rng.uniform(0, geometry.lane(lane).length))
+        if math.hypot(x - ego.x, y - ego.y) < CLEAR_OF_EGO:
+            continue
         if camera.kind == "first-person":
             seen = camera.to_screen(x, y, 0.7)
             far = math.hypot(x - camera.eye[0], y - camera.eye[1]) > FIRST_PERSON_RANGE

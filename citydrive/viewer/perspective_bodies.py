@@ -36,9 +36,12 @@ LONG_HEIGHT = 3.0
 CABIN = (-0.3, 0.18, 0.86)
 """The cabin: from/to along the car as shares of its length from its centre, and its share
 of the car's width [-]."""
-DETAIL_RANGE = 80.0
-"""Farther vehicles are drawn without cabin and lamps other than brake lights [m] ..."""
-BLOCK_RANGE = 120.0
+LAMP_RANGE = 50.0
+"""Farther vehicles show only their lit lamps (brake lights, indicators), not their dark
+tail lamps and head lamps [m] ..."""
+DETAIL_RANGE = 70.0
+"""... farther ones are drawn without cabin and show only their brake lights [m] ..."""
+BLOCK_RANGE = 110.0
 """... and farther still as one block: the rectangle their body covers on screen (a few
 pixels either way) in the colour of its end facing the eye [m]."""
 RANGE = 250.0
@@ -169,17 +172,20 @@ def colour_index(vehicle_id: str) -> int:
     return zlib.crc32(vehicle_id.encode()) % len(VEHICLE_BODIES)
 
 
-def lamp_inks(signals: np.ndarray, detailed: np.ndarray, t: float) -> np.ndarray:
+def lamp_inks(signals: np.ndarray, distance: np.ndarray, t: float) -> np.ndarray:
     """(n, len(LAMPS)) index into `LAMP_INKS` of each lamp of vehicles with SUMO signal bits
-    `signals` (n,), near (`detailed`) or far, at lesson time `t` [s]; -1 for unlit."""
+    `signals` (n,) at `distance` from the eye (n,) [m], at lesson time `t` [s]; -1 for a
+    lamp not drawn."""
+    detailed = distance < DETAIL_RANGE
+    near = distance < LAMP_RANGE
     braking = (signals & BRAKE_BIT) > 0
     blink = (t % BLINK_PERIOD) < BLINK_PERIOD / 2
     inks = np.full((len(signals), len(LAMPS)), -1, dtype=int)
     for lamp, (*_, kind) in enumerate(LAMPS):
         if kind == "tail":
-            inks[:, lamp] = np.where(braking, 0, np.where(detailed, 1, -1))
+            inks[:, lamp] = np.where(braking, 0, np.where(near, 1, -1))
         elif kind == "head":
-            inks[:, lamp] = np.where(detailed, 2, -1)
+            inks[:, lamp] = np.where(near, 2, -1)
         elif blink:
             side = LEFT_BIT if kind == "left" else RIGHT_BIT
             inks[:, lamp] = np.where(detailed & ((signals & (side | HAZARD_BIT)) > 0), 3, -1)
@@ -247,12 +253,12 @@ def body_batch(camera, cars: Sequence, t: float = 0.0) -> BodyBatch | None:
         ],
         axis=-1,
     )
-    lamps = _lamps(camera, x, y, c, s, length, width)
     distance = np.hypot(to_eye_x, to_eye_y)
     screen = np.stack([u, v], axis=-1)
+    lamps = _lamps(camera, x, y, c, s, length, width)
     signals = np.array([cars[i].signals for i in index.tolist()], dtype=int)
     colours = np.array([colour_index(cars[i].id) for i in index.tolist()], dtype=int)
-    inks = lamp_inks(signals, distance < DETAIL_RANGE, t)
+    inks = lamp_inks(signals, distance, t)
     return BodyBatch(index, distance, frames, screen, shows, lamps, inks, colours, long, camera)
 
 
