@@ -10,12 +10,15 @@ driver (no GPU: a flip is a memory copy). Road tiles (map camera) are rendered w
 camera first reaches them, so cold frames count in the p95. The recorded ticks are frozen
 out of the garbage collector's way (`gc.freeze`), as the view does with a lesson's start-up
 objects. With --json it prints the camera's `mean_ms`, `p95_ms` and `max_ms` of the whole
-tick, and every path's figures under `rows`.
+tick (wall time), `cpu_p95_ms` (the CPU time this process spent on a frame: what a frame
+costs without the waits of a machine shared with other work), the load average, and every
+path's figures under `rows`.
 
 With --realtime S it also drives a real-time lesson of S seconds (long mixed, its own
 traffic) in the dummy window with the camera and reports whether its 10 Hz tick kept time
 while the view drew it and its in-between frames: each tick's delay behind its schedule
-(counted from the first tick), and the ticks more than `LATE_MS` late.
+(counted from the first tick), and the ticks more than `LATE_MS` late; then the same lesson
+without a window, for the pace the machine itself keeps.
 
     .venv/bin/python tools/bench_view.py [--camera chase|first-person|map] [--vehicles 300]
         [--seconds 60] [--realtime 30] [--json]
@@ -132,16 +135,18 @@ class _TickClock:
         pass
 
 
-def realtime(camera: str, seconds: float) -> dict:
-    """A real-time lesson drawn in the dummy window: ticks, in-between frames, frames a
-    second, each tick's delay behind schedule [ms]."""
+def realtime(camera: str | None, seconds: float) -> dict:
+    """A real-time lesson drawn in the dummy window through `camera` (None: no window, the
+    machine's own pace): ticks, in-between frames, frames a second, each tick's delay
+    behind schedule [ms]."""
     clock = _TickClock()
     spec = find_lesson("long-mixed").with_overrides(duration=seconds)
-    window = Window(DEFAULT_SIZE)
-    viewer = ViewerListener(None, window=window, camera=camera)
+    window = Window(DEFAULT_SIZE) if camera is not None else None
+    viewer = ViewerListener(None, window=window, camera=camera or "map")
     with TemporaryDirectory() as scratch:
         run_lesson(spec, Path(scratch), listeners=[clock, viewer], speed=1.0)
-    window.close()
+    if window is not None:
+        window.close()
     (t0, w0), w1 = clock.arrivals[0], clock.arrivals[-1][1]
     delays = [(w - w0 - (t - t0)) * 1000.0 for t, w in clock.arrivals]
     return {
@@ -164,8 +169,11 @@ def lane_boxes(geometry) -> list[tuple[str, tuple[float, float, float, float]]]:
     return boxes
 
 
-def summary(name: str, times: list[float]) -> dict:
+def summary(name: str, times: list[float], cpu: list[float]) -> dict:
+    """Wall times of the frames, and the CPU time this process spent on them (what the
+    frame costs without the waits of a machine shared with other work)."""
     ms = np.array(times) * 1000.0
+    cpu_ms = np.array(cpu) * 1000.0
     return {
         "path": name,
         "frames": len(ms),
@@ -174,6 +182,8 @@ def summary(name: str, times: list[float]) -> dict:
         "max_ms": float(ms.max()),
         "slowest_frame": int(ms.argmax()),
         "fps": 1000.0 / float(ms.mean()),
+        "cpu_mean_ms": float(cpu_ms.mean()),
+        "cpu_p95_ms": float(np.percentile(cpu_ms, 95)),
     }
 
 
@@ -214,30 +224,33 @@ def main() -> int:
 
     offscreen = pygame.Surface(DEFAULT_SIZE)
     camera = renderer.camera(DEFAULT_SIZE, kind=args.camera)
-    core = []
+    core, core_cpu = [], []
     for tick in ticks:
         frame = ViewFrame(tick.t, tick.state, tick.snapshot, tick.controls, title=spec.name)
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         renderer.draw(offscreen, frame, camera)
         core.append(time.perf_counter() - start)
+        core_cpu.append(time.process_time() - start_cpu)
     tiles = renderer.roads.tiles_rendered
 
     window = Window(DEFAULT_SIZE)
     viewer = ViewerListener(None, window=window, camera=args.camera)
     viewer.lesson_started(info)
-    full = []
+    full, full_cpu = [], []
     for tick in ticks:
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         viewer.lesson_tick(tick)
         full.append(time.perf_counter() - start)
+        full_cpu.append(time.process_time() - start_cpu)
     window.close()
 
     rows = [
-        summary("drawing core, offscreen Surface", core),
-        summary("ViewerListener tick, dummy window + flip", full),
+        summary("drawing core, offscreen Surface", core, core_cpu),
+        summary("ViewerListener tick, dummy window + flip", full, full_cpu),
     ]
     gc.unfreeze()
     paced = None if args.realtime is None else realtime(args.camera, args.realtime)
+    bare = None if args.realtime is None else realtime(None, args.realtime)
     if args.json:
         whole = rows[1]
         print(
@@ -247,12 +260,15 @@ def main() -> int:
                     "mean_ms": whole["mean_ms"],
                     "p95_ms": whole["p95_ms"],
                     "max_ms": whole["max_ms"],
+                    "cpu_p95_ms": whole["cpu_p95_ms"],
+                    "load_average": list(os.getloadavg()),
                     "goal_ms": GOAL_MS,
                     "rows": rows,
                     "vehicles": shown,
                     "tiles": tiles,
                     "size": list(DEFAULT_SIZE),
                     "realtime": paced,
+                    "realtime_without_window": bare,
                 },
                 indent=2,
             )
@@ -272,21 +288,31 @@ def main() -> int:
         f"(map camera at {DEFAULT_ZOOM:g} px/m)."
     )
     print()
-    print("| path | frames | mean [ms] | p95 [ms] | max [ms] (frame) | FPS (1/mean) | 60 FPS |")
-    print("|---|---:|---:|---:|---:|---:|---|")
+    print(
+        "| path | frames | mean [ms] | p95 [ms] | max [ms] (frame) | CPU mean / p95 [ms] | "
+        "FPS (1/mean) | 60 FPS |"
+    )
+    print("|---|---:|---:|---:|---:|---:|---:|---|")
     for row in rows:
         ok = "yes" if row["p95_ms"] <= GOAL_MS else "no"
         print(
             f"| {row['path']} | {row['frames']} | {row['mean_ms']:.2f} | {row['p95_ms']:.2f} | "
-            f"{row['max_ms']:.1f} ({row['slowest_frame']}) | {row['fps']:.0f} | {ok} |"
+            f"{row['max_ms']:.1f} ({row['slowest_frame']}) | {row['cpu_mean_ms']:.2f} / "
+            f"{row['cpu_p95_ms']:.2f} | {row['fps']:.0f} | {ok} |"
         )
+    print()
+    print(
+        "Load average (1, 5, 15 min) at the end: " + ", ".join(f"{v:.2f}" for v in os.getloadavg())
+    )
     if paced is not None:
         print()
         print(
             f"Real-time lesson, {args.realtime:g} s: {paced['ticks']} ticks and "
             f"{paced['frames_between']} in-between frames, {paced['fps']:.1f} frames a second; "
             f"largest delay of a tick behind schedule {paced['max_delay_ms']:.1f} ms, "
-            f"{paced['late_ticks']} ticks more than {LATE_MS:g} ms late."
+            f"{paced['late_ticks']} ticks more than {LATE_MS:g} ms late (the same lesson "
+            f"without a window: largest delay {bare['max_delay_ms']:.1f} ms, "
+            f"{bare['late_ticks']} late)."
         )
     return 0
 

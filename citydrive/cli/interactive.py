@@ -11,7 +11,12 @@ from typing import Any
 from citydrive.cars import load_car
 from citydrive.lesson.control import LessonControl
 from citydrive.lesson.loop import LessonOutcome, run_lesson
-from citydrive.viewer.display import NO_DISPLAY, NoDisplayError, display_available
+from citydrive.viewer.display import (
+    NO_DISPLAY,
+    NoDisplayError,
+    display_available,
+    someone_watches,
+)
 
 KEYBOARD = "keyboard"
 """`device_profile` value that drives with the keyboard even when a wheel is connected."""
@@ -62,7 +67,7 @@ def run_interactive_lesson(
     extra_listeners: Sequence[Any] = (),
     speed: float | None = 1.0,
     camera: str = "chase",
-    hold: bool = True,
+    hold: bool | None = None,
 ) -> LessonOutcome:
     """Run `spec` in a window, driven by a person, in real time.
 
@@ -78,7 +83,9 @@ def run_interactive_lesson(
         speed: real-time factor; None runs as fast as possible (for tests).
         camera: the camera the window starts with (`viewer.cameras.CAMERA_NAMES`).
         hold: show the start screen until the candidate presses Enter (or a wheel button),
-            and the end screen until a key or the close button; False waits for neither.
+            and the end screen until a key or the close button; False waits for neither;
+            None holds where someone can see the window (`display.someone_watches`: not on
+            SDL's dummy driver).
 
     Closing the window or Esc ends the lesson ("window closed"); P pauses and resumes; V
     switches camera; F1 shows the controls; unplugging the wheel pauses until it is back.
@@ -98,7 +105,11 @@ def run_interactive_lesson(
     try:
         driver = pick_driver(device_profile, control, car.gear_count, progress)
         viewer = ViewerListener(
-            Path(out_dir), window=window, consumers=[driver], camera=camera, hold=hold
+            Path(out_dir),
+            window=window,
+            consumers=[driver],
+            camera=camera,
+            hold=someone_watches() if hold is None else hold,
         )
         return run_lesson(
             spec,

@@ -12,7 +12,7 @@ from types import SimpleNamespace
 
 from citydrive.cli.server_commands import add_connect_arguments, connect
 from citydrive.viewer.cameras import CAMERA_KEY_NAME, CAMERA_NAMES
-from citydrive.viewer.display import NoDisplayError
+from citydrive.viewer.display import NoDisplayError, someone_watches
 
 FRAME_TIME = 1 / 30
 """How often the client draws the newest tick [s]."""
@@ -58,7 +58,11 @@ def run(args: argparse.Namespace) -> int:
         feed.close()
         return 2
     viewer = ViewerListener(
-        args.out, window=window, camera=args.camera, hold=args.frames is None, watching=True
+        args.out,
+        window=window,
+        camera=args.camera,
+        hold=args.frames is None and someone_watches(),
+        watching=True,
     )
     info = lesson_info(hello, client)
     viewer.lesson_started(info)

@@ -26,3 +26,11 @@ def display_available(environ: Mapping[str, str] | None = None) -> bool:
     if sys.platform in ("win32", "darwin"):
         return True
     return bool(environ.get("DISPLAY") or environ.get("WAYLAND_DISPLAY"))
+
+
+def someone_watches(environ: Mapping[str, str] | None = None) -> bool:
+    """True if a person can see the window: any display but SDL's dummy (offscreen) driver,
+    which tests, benchmarks and CI use. A screen that waits for a key (the start and end
+    screens) waits only where someone can press it."""
+    environ = os.environ if environ is None else environ
+    return environ.get("SDL_VIDEODRIVER") != "dummy"

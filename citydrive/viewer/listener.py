@@ -193,7 +193,7 @@ class ViewerListener:
             next_turn=guide.update(tick.state) if guide else None,
             title=self.title,
             speed_limit=self.limit.update(tick.snapshot),
-            street=guide.street(tick.snapshot.edge_id) if guide else "",
+            street=self._street_of(tick.snapshot),
             along=guide.along if guide else None,
             help=self.help if self.show_help else (),
         )
@@ -204,6 +204,15 @@ class ViewerListener:
             return
         self.draw(self.frame)
         self.present()
+
+    def _street_of(self, snapshot) -> str:
+        """The street the car is on; inside a junction, the one it came from."""
+        if self.guide is None:
+            return ""
+        street = self.guide.street(snapshot.edge_id)
+        if not street and snapshot.in_junction and self.frame is not None:
+            street = self.frame.street
+        return street
 
     def _remember(self, frame: ViewFrame) -> None:
         self._recent.append(frame)

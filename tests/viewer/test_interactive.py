@@ -24,10 +24,11 @@ from citydrive.lesson.catalogue import find_lesson
 from citydrive.lesson.control import LessonControl
 from citydrive.lesson.log import read_log
 from citydrive.viewer import palette
-from citydrive.viewer.display import display_available
+from citydrive.viewer.display import display_available, someone_watches
 
 
 def test_a_display_is_an_x11_or_wayland_one_or_sdls_dummy_driver():
+    assert someone_watches({"DISPLAY": ":0"}) and not someone_watches({"SDL_VIDEODRIVER": "dummy"})
     assert display_available({"DISPLAY": ":0"})
     assert display_available({"WAYLAND_DISPLAY": "wayland-0"})
     assert display_available({"SDL_VIDEODRIVER": "dummy"})
