@@ -11,7 +11,12 @@ from typing import Any
 from citydrive.cars import load_car
 from citydrive.lesson.control import LessonControl
 from citydrive.lesson.loop import LessonOutcome, run_lesson
-from citydrive.viewer.display import NO_DISPLAY, NoDisplayError, display_available
+from citydrive.viewer.display import (
+    NO_DISPLAY,
+    NoDisplayError,
+    display_available,
+    someone_watches,
+)
 
 KEYBOARD = "keyboard"
 """`device_profile` value that drives with the keyboard even when a wheel is connected."""
@@ -61,6 +66,8 @@ def run_interactive_lesson(
     warn: Callable[[str], None] | None = None,
     extra_listeners: Sequence[Any] = (),
     speed: float | None = 1.0,
+    camera: str = "chase",
+    hold: bool | None = None,
 ) -> LessonOutcome:
     """Run `spec` in a window, driven by a person, in real time.
 
@@ -74,9 +81,14 @@ def run_interactive_lesson(
         extra_listeners: more lesson listeners (a server, a test's script), told of each
             tick before the view.
         speed: real-time factor; None runs as fast as possible (for tests).
+        camera: the camera the window starts with (`viewer.cameras.CAMERA_NAMES`).
+        hold: show the start screen until the candidate presses Enter (or a wheel button),
+            and the end screen until a key or the close button; False waits for neither;
+            None holds where someone can see the window (`display.someone_watches`: not on
+            SDL's dummy driver).
 
-    Closing the window or Esc ends the lesson ("window closed"); P pauses and resumes;
-    unplugging the wheel pauses until it is back.
+    Closing the window or Esc ends the lesson ("window closed"); P pauses and resumes; V
+    switches camera; F1 shows the controls; unplugging the wheel pauses until it is back.
 
     Raises:
         NoDisplayError: there is no display to open a window on.
@@ -92,7 +104,13 @@ def run_interactive_lesson(
     window = Window(title=f"citydrive - {spec.name}")
     try:
         driver = pick_driver(device_profile, control, car.gear_count, progress)
-        viewer = ViewerListener(Path(out_dir), window=window, consumers=[driver])
+        viewer = ViewerListener(
+            Path(out_dir),
+            window=window,
+            consumers=[driver],
+            camera=camera,
+            hold=someone_watches() if hold is None else hold,
+        )
         return run_lesson(
             spec,
             Path(out_dir),

@@ -9,6 +9,7 @@ ROAD_COLOURS = {
     "asphalt": (62, 62, 66),
     "sidewalk": (150, 148, 140),
     "bike": (140, 84, 80),
+    "kerb": (168, 166, 158),
     "marking": (232, 232, 226),
     "stop_line": (246, 246, 240),
 }
@@ -38,6 +39,15 @@ SIGNAL_STATE_COLOURS = {
 }
 """SUMO link state -> signal colour name; 'o' (off, blinking) blinks amber."""
 
+ROUTE_LINE = (70, 150, 255)
+"""The lesson route ahead, on the map and chase cameras."""
+ROUTE_ON_ROAD = (74, 84, 108)
+"""The first-person camera's subtle path of the route on the asphalt."""
+STREET_LABEL = (235, 235, 225)
+STREET_LABEL_PLATE = (40, 48, 40)
+POINTER_RING = (250, 250, 250)
+"""The ring of a pointer at the screen's edge to a light or sign off screen."""
+
 EGO_BODY = (0, 205, 255)
 """The learner's car."""
 EGO_WINDSCREEN = (10, 60, 90)
@@ -54,6 +64,18 @@ VEHICLE_BODIES = (
 """Other cars, picked by id."""
 VEHICLE_WINDSCREEN = (28, 34, 44)
 BRAKE_LIGHT = (255, 30, 30)
+TAIL_LIGHT = (120, 16, 20)
+"""A tail lamp not braking (first-person)."""
+HEADLIGHT = (250, 246, 220)
+SKY_TOP = (96, 150, 214)
+SKY_HORIZON = (190, 214, 236)
+"""The first-person sky, from its top down to the horizon."""
+EGO_BONNET = (0, 120, 155)
+"""The learner's bonnet seen from the driver's seat."""
+DASHBOARD = (30, 32, 38)
+POST = (70, 72, 76)
+"""Posts of signs and traffic lights; the back of a sign."""
+SIGNAL_HOUSING = (28, 30, 32)
 INDICATOR_LIGHT = (255, 170, 0)
 
 SEVERITY_COLOURS = {

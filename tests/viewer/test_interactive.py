@@ -24,10 +24,11 @@ from citydrive.lesson.catalogue import find_lesson
 from citydrive.lesson.control import LessonControl
 from citydrive.lesson.log import read_log
 from citydrive.viewer import palette
-from citydrive.viewer.display import display_available
+from citydrive.viewer.display import display_available, someone_watches
 
 
 def test_a_display_is_an_x11_or_wayland_one_or_sdls_dummy_driver():
+    assert someone_watches({"DISPLAY": ":0"}) and not someone_watches({"SDL_VIDEODRIVER": "dummy"})
     assert display_available({"DISPLAY": ":0"})
     assert display_available({"WAYLAND_DISPLAY": "wayland-0"})
     assert display_available({"SDL_VIDEODRIVER": "dummy"})
@@ -53,7 +54,7 @@ def test_a_virtual_wheel_drives_a_lesson_to_its_end_through_the_window(tmp_path)
     said: list[str] = []
     spec = find_lesson("first-drive").with_overrides(duration=14.0)
     outcome = run_interactive_lesson(
-        spec, tmp_path, progress=said.append, extra_listeners=[script], speed=None
+        spec, tmp_path, progress=said.append, extra_listeners=[script], speed=None, hold=False
     )
     assert outcome.timed_out and outcome.simulated_seconds == pytest.approx(14.0)
     assert any("Logitech G29" in line and "logitech-g29" in line for line in said)
@@ -110,7 +111,9 @@ def test_keyboard_events_reach_the_driver_and_p_pauses_and_resumes(tmp_path):
         on_pause=[key(pygame.K_p)],
     )
     spec = find_lesson("first-drive").with_overrides(duration=3.0)
-    outcome = run_interactive_lesson(spec, tmp_path, KEYBOARD, extra_listeners=[keys], speed=None)
+    outcome = run_interactive_lesson(
+        spec, tmp_path, KEYBOARD, extra_listeners=[keys], speed=None, hold=False
+    )
     assert outcome.timed_out
     assert {who for _, who in keys.paused} == {("user",)}
     assert all(t == pytest.approx(1.0) for t, _ in keys.paused)
@@ -122,7 +125,9 @@ def test_keyboard_events_reach_the_driver_and_p_pauses_and_resumes(tmp_path):
 def test_closing_the_window_ends_the_lesson(tmp_path):
     keys = _Keys({1.0: [pygame.event.Event(pygame.QUIT)]})
     spec = find_lesson("first-drive").with_overrides(duration=30.0)
-    outcome = run_interactive_lesson(spec, tmp_path, KEYBOARD, extra_listeners=[keys], speed=None)
+    outcome = run_interactive_lesson(
+        spec, tmp_path, KEYBOARD, extra_listeners=[keys], speed=None, hold=False
+    )
     assert outcome.reason == "window closed" and not outcome.completed
     assert outcome.simulated_seconds == pytest.approx(1.0)  # the tick the event came in
 
@@ -131,7 +136,7 @@ def test_escape_ends_the_lesson_in_real_time(tmp_path):
     keys = _Keys({0.5: [key(pygame.K_ESCAPE)]})
     spec = find_lesson("first-drive").with_overrides(duration=30.0)
     began = time.perf_counter()
-    outcome = run_interactive_lesson(spec, tmp_path, KEYBOARD, extra_listeners=[keys])
+    outcome = run_interactive_lesson(spec, tmp_path, KEYBOARD, extra_listeners=[keys], hold=False)
     assert outcome.reason == "window closed"
     assert outcome.simulated_seconds == pytest.approx(0.5)
     assert time.perf_counter() - began >= 0.45  # held to real time
