@@ -25,11 +25,13 @@ ROOMS_BELOW = {
     "rules": {"physics", "world", "files", "json_schema", "resources", "units"},
     "city": {"cars", "physics", "world", "resources", "units"},
     "drivers": {"cars", "physics", "world", "units"},
-    "viewer": {"rules", "world", "units"},
+    "viewer": {"drivers", "physics", "rules", "world", "units"},
     "lesson": {"ann", "cars", "city", "drivers", "physics", "rules", "world", "files"}
     | {"resources", "units"},
     "report": {"cars", "lesson", "rules", "world", "json_schema", "resources", "units"},
     "server": {"cars", "lesson", "rules", "world", "json_schema", "resources", "units"},
+    "batch": {"cars", "city", "drivers", "lesson", "report", "rules", "world", "files"}
+    | {"resources", "units"},
 }
 """What each room may import from the rest of citydrive (besides itself); the command line
 (`cli`) is the top floor and may import every room."""
