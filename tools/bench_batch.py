@@ -5,9 +5,9 @@
         [--repeat 2] [--no-ray] [--json]
 
 Runs the same batch (a lesson with seeds 1..N, each `--duration` simulated seconds or, with
-0, to the end of its route) with 1 local worker, 2 local workers and on a local Ray cluster of 2 CPUs, each
-into a fresh folder, `--repeat` times (each time beginning with the next executor), and
-reports per run:
+0, to the end of its route) with 1 local worker, 2 local workers and on a local Ray cluster
+of 2 CPUs, each into a fresh folder, `--repeat` times (each time beginning with the next
+executor), and reports per run:
 
 - lessons per hour and the speed-up over 1 worker (the batch's wall time, without the
   executor's start — Ray's, and the fork servers' — which is given apart);
