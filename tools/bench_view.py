@@ -2,9 +2,10 @@
 16.7 ms).
 
 A real lesson is driven for a minute with the autopilot; each recorded tick is then drawn
-with 300 SUMO-sized cars placed on the lanes where the camera sees them (on screen for the
-map and chase cameras; in front of the driver, on screen and within 200 m for the
-first-person camera). Timed: the drawing core onto an offscreen Surface, and the whole
+with 300 SUMO-sized cars placed on the roads' lanes where the camera sees them (on screen
+for the map and chase cameras; in front of the driver, on screen and within 200 m for the
+first-person camera), spread along the lanes by their length, never on the learner's car
+nor two on one spot. Timed: the drawing core onto an offscreen Surface, and the whole
 `ViewerListener` tick (events, HUD memory, drawing, flip) in a window on SDL's dummy video
 driver (no GPU: a flip is a memory copy). Road tiles (map camera) are rendered when the
 camera first reaches them, so cold frames count in the p95. The recorded ticks are frozen
@@ -49,6 +50,7 @@ from citydrive.lesson.catalogue import find_lesson
 from citydrive.lesson.loop import run_lesson
 from citydrive.viewer.camera import DEFAULT_ZOOM
 from citydrive.viewer.cameras import CAMERA_NAMES
+from citydrive.viewer.first_person_camera import NEAR
 from citydrive.viewer.frame import ViewFrame
 from citydrive.viewer.listener import ViewerListener
 from citydrive.viewer.road_layer import TILE_SIZE
@@ -82,38 +84,59 @@ class _Recorder:
 FIRST_PERSON_RANGE = 200.0
 """First-person: cars are placed at most this far ahead [m]."""
 CLEAR_OF_EGO = 8.0
-"""Cars are placed at least this far from the learner's car (never on or in it) [m]."""
+"""Cars are placed at least this far from the learner's car (never on or in it) [m]..."""
+CAR_GAP = 5.0
+"""... and one to a square of this side (no two on top of each other) [m]."""
+PLACING_ROUNDS = 20
+"""Rounds of drawing places for the cars before giving up on a full count."""
 
 
 def crowded(tick, geometry, lanes, count: int, rng: np.random.Generator, camera):
-    """The tick with `count` cars on lanes the camera (placed for the tick) sees, none on the
-    learner's car."""
+    """The tick with `count` cars on the normal lanes the camera (placed for the tick) sees,
+    spread evenly along them (a lane drawn by its length), none on the learner's car or on
+    another car."""
     width, height = DEFAULT_SIZE
     ego = tick.state
     x0, y0, x1, y1 = camera.world_rect(0.0)
     near = [lane for lane, (a, b, c, d) in lanes if c > x0 and a < x1 and d > y0 and b < y1]
-    cars = []
-    tries = 0
-    while len(cars) < count and near and tries < 200 * count:
-        tries += 1
-        lane = near[rng.integers(len(near))]
-        x, y, heading = geometry.lane_pose(lane, rng.uniform(0, geometry.lane(lane).length))
-        if math.hypot(x - ego.x, y - ego.y) < CLEAR_OF_EGO:
-            continue
-        if camera.kind == "first-person":
-            seen = camera.to_screen(x, y, 0.7)
-            far = math.hypot(x - camera.eye[0], y - camera.eye[1]) > FIRST_PERSON_RANGE
-            if seen is None or far:
+    if not near:
+        return replace(tick, snapshot=replace(tick.snapshot, nearby=()))
+    lengths = np.array([geometry.lane(lane).length for lane in near])
+    cars: list[NearbyVehicle] = []
+    taken: set[tuple[int, int]] = set()
+    for _ in range(PLACING_ROUNDS):
+        picks = rng.choice(len(near), size=4 * count, p=lengths / lengths.sum())
+        along = rng.uniform(0.0, 1.0, 4 * count) * lengths[picks]
+        poses = np.array(
+            [
+                geometry.lane_pose(near[k], a)
+                for k, a in zip(picks.tolist(), along.tolist(), strict=True)
+            ]
+        )
+        for x, y, heading in poses[_seen(camera, poses, ego, width, height)].tolist():
+            cell = (math.floor(x / CAR_GAP), math.floor(y / CAR_GAP))
+            if cell in taken:
                 continue
-        else:
-            seen = camera.to_screen(x, y)
-        if 0 <= seen[0] < width and 0 <= seen[1] < height:
-            cars.append(
-                NearbyVehicle(
-                    f"bg{len(cars)}", x, y, heading, 10.0, 4.5, 1.8, 8 * (len(cars) % 5 == 0)
-                )
-            )
+            taken.add(cell)
+            signals = 8 * (len(cars) % 5 == 0)
+            cars.append(NearbyVehicle(f"bg{len(cars)}", x, y, heading, 10.0, 4.5, 1.8, signals))
+            if len(cars) == count:
+                return replace(tick, snapshot=replace(tick.snapshot, nearby=tuple(cars)))
     return replace(tick, snapshot=replace(tick.snapshot, nearby=tuple(cars)))
+
+
+def _seen(camera, poses: np.ndarray, ego, width: int, height: int) -> np.ndarray:
+    """Which of the poses (n, 3) the camera shows on screen, clear of the learner's car."""
+    points = poses[:, :2]
+    clear = np.hypot(points[:, 0] - ego.x, points[:, 1] - ego.y) >= CLEAR_OF_EGO
+    if camera.kind == "first-person":
+        right, up, forward = camera.camera_frame(points, np.full(len(points), 0.7))
+        ahead = (forward > NEAR) & (forward < FIRST_PERSON_RANGE)
+        u, v = camera.project(right, up, np.maximum(forward, NEAR))
+        return clear & ahead & (u >= 0) & (u < width) & (v >= 0) & (v < height)
+    screen = camera.to_screen_array(points)
+    inside = (screen[:, 0] >= 0) & (screen[:, 0] < width)
+    return clear & inside & (screen[:, 1] >= 0) & (screen[:, 1] < height)
 
 
 class _TickClock:
@@ -161,7 +184,7 @@ def realtime(camera: str | None, seconds: float) -> dict:
 
 def lane_boxes(geometry) -> list[tuple[str, tuple[float, float, float, float]]]:
     boxes = []
-    for edge in geometry.net.getEdges():
+    for edge in geometry.net.getEdges(withInternal=False):
         for lane in edge.getLanes():
             if lane.allows("passenger"):
                 shape = np.array(lane.getShape())

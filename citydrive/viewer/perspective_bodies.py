@@ -39,9 +39,12 @@ of the car's width [-]."""
 LAMP_RANGE = 50.0
 """Farther vehicles show only their lit lamps (brake lights, indicators), not their dark
 tail lamps and head lamps [m] ..."""
-DETAIL_RANGE = 70.0
-"""... farther ones are drawn without cabin and show only their brake lights [m] ..."""
-BLOCK_RANGE = 110.0
+TOP_RANGE = 25.0
+"""Farther vehicles are drawn without the top of their body (a sliver from the driver's
+eye) [m] ..."""
+DETAIL_RANGE = 60.0
+"""... farther ones without cabin, showing only their brake lights [m] ..."""
+BLOCK_RANGE = 80.0
 """... and farther still as one block: the rectangle their body covers on screen (a few
 pixels either way) in the colour of its end facing the eye [m]."""
 RANGE = 250.0
@@ -110,7 +113,7 @@ class BodyBatch:
         ]
         drawn = shows.copy()
         drawn[block] = False
-        drawn[:, 0, 4] &= detailed  # the top of a far body is a sliver
+        drawn[:, 0, 4] &= distance < TOP_RANGE
         drawn[:, 1, :] &= (detailed & ~long)[:, None]  # far or long: no cabin
         self.drawn = drawn
         """(n, 2, 5) the faces drawn."""
