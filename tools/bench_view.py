@@ -178,6 +178,7 @@ def realtime(camera: str | None, seconds: float) -> dict:
         "fps": (len(clock.arrivals) + viewer.frames_between) / (w1 - w0),
         "max_delay_ms": max(delays),
         "late_ticks": sum(d > LATE_MS for d in delays),
+        "late_at": [t for (t, _), d in zip(clock.arrivals, delays, strict=True) if d > LATE_MS],
         "late_ms": LATE_MS,
     }
 
