@@ -70,6 +70,62 @@ def test_one_car_and_a_batch_give_the_same_steps(gearbox):
             np.testing.assert_allclose(got, wanted, rtol=1e-9, atol=1e-9, err_msg=field)
 
 
+def _random_controls(rng: np.random.Generator, step: int, gearbox: str) -> Controls:
+    """Seeded random pedals, steering and gear requests (a launch first)."""
+    if step < 20:
+        return Controls(throttle=0.6, clutch=max(0.0, 1.0 - step / 12), gear_request=1)
+    gears = [-1, 0, 1, 2, 3, 4, 5] if gearbox == "manual" else [-1, 0, 1]
+    return Controls(
+        throttle=float(rng.uniform(0.0, 1.0)) * (rng.random() < 0.7),
+        brake=float(rng.uniform(0.0, 1.0)) * (rng.random() < 0.2),
+        clutch=float(rng.uniform(0.0, 1.0)) * (rng.random() < 0.3),
+        steer=float(rng.uniform(-1.0, 1.0)),
+        gear_request=int(rng.choice(gears)) if rng.random() < 0.05 else None,
+    )
+
+
+@pytest.mark.parametrize("gearbox", ["manual", "automatic"])
+def test_the_float_step_is_the_batch_step_under_random_drivers(gearbox):
+    """Every field of every step, through stalls, reverse, shifts and skids."""
+    rng = np.random.default_rng(7)
+    cars = load_cars()
+    singles = [NetworkEngine(c, gearbox) for c in cars]
+    fleet = NetworkEngine(cars, gearbox)
+    states = [e.initial_state() for e in singles]
+    phases = set()
+    for step in range(400):
+        controls = [_random_controls(rng, step, gearbox) for _ in cars]
+        batch = fleet.step_batch(
+            VehicleBatch.from_states(states), ControlsBatch.from_controls(controls), 0.1
+        )
+        states = [e.step(s, c, 0.1) for e, s, c in zip(singles, states, controls, strict=True)]
+        for field in dataclasses.fields(states[0]):
+            got = np.asarray(getattr(batch, field.name), dtype=float)
+            wanted = np.array([getattr(s, field.name) for s in states], dtype=float)
+            np.testing.assert_allclose(got, wanted, rtol=1e-9, atol=1e-9, err_msg=field.name)
+        phases |= {(s.gear, s.engine_running, s.speed < 0.0) for s in states}
+    if gearbox == "manual":  # an automatic's clutch opens before the engine stalls
+        assert {running for _, running, _ in phases} == {True, False}  # a stall happened
+    assert any(backwards for *_, backwards in phases)  # and reverse
+
+
+def test_a_fleet_of_one_steps_as_a_batch():
+    car = load_car("civic")
+    single, fleet = NetworkEngine(car), NetworkEngine([car])
+    state = single.initial_state()
+    controls = Controls(throttle=0.5, gear_request=1)
+    batch = fleet.step_batch(
+        VehicleBatch.from_states([state]), ControlsBatch.from_controls([controls]), 0.1
+    )
+    assert batch.gear[0] == single.step(state, controls, 0.1).gear == 1
+    with pytest.raises(ValueError, match="several cars"):
+        fleet.step(state, controls, 0.1)
+    with pytest.raises(ValueError, match="one car"):
+        single.step_batch(
+            VehicleBatch.from_states([state]), ControlsBatch.from_controls([controls]), 0.1
+        )
+
+
 def test_the_car_moves_off_cruises_and_stops():
     states = _drive(NetworkEngine(load_car("civic")))
     assert max(s.speed for s in states) > 5.0

@@ -10,33 +10,20 @@ same states.
 
 from __future__ import annotations
 
-import math
-
 from citydrive.ann.surrogate.estimate import SUBSTEP_LAG
 from citydrive.ann.surrogate.features import (
     FIRST_SUBSTEP_SHARE,
     SLIP_SHARE_STEADY,
     STANDSTILL_SPEED,
 )
-from citydrive.ann.surrogate.kinematics import (
-    FORCE_SHARE_LIMIT,
-    POSITION_SPEED_WEIGHT,
-    SATURATION_STEPS,
-)
+from citydrive.ann.surrogate.floatcar import FloatCar, clip, sign_of
 from citydrive.physics.automatic_clutch import automatic_engagement
 from citydrive.physics.gearbox import automatic_gear_change, manual_gear_change
-from citydrive.physics.lateral import MIN_DYNAMIC_SPEED
 from citydrive.physics.mathops import ScalarMath
 from citydrive.physics.params import (
     CLUTCH_CAPACITY,
-    DYNAMIC_ABOVE,
-    ENGINE_FRICTION_AT_IDLE,
-    ENGINE_FRICTION_AT_REDLINE,
     ENGINE_INERTIA,
     GRAVITY,
-    IDLE_GOVERNOR_GAIN,
-    KINEMATIC_BELOW,
-    REV_LIMITER_BAND,
     ROLLING_RESISTANCE_SPEED_SQUARED,
     STALL_FRACTION,
     SUBSTEPS_PER_STEP,
@@ -46,15 +33,7 @@ from citydrive.physics.reference import RESTART_CLUTCH
 from citydrive.physics.types import KEEP_GEAR, NEUTRAL
 
 
-def _clip(value: float, low: float, high: float) -> float:
-    return low if value < low else high if value > high else value
-
-
-def _sign(value: float) -> float:
-    return (value > 0) - (value < 0)
-
-
-class OneCar:
+class OneCar(FloatCar):
     """One car's step in floats.
 
     Args:
@@ -66,20 +45,14 @@ class OneCar:
     """
 
     def __init__(self, p: CarParams, automatic: bool, correct, understeer: float, dt: float):
-        self.p, self.automatic, self.correct, self.dt = p, automatic, correct, dt
-        self.understeer = understeer
+        super().__init__(p, understeer, dt)
+        self.automatic, self.correct = automatic, correct
         self.h = dt / SUBSTEPS_PER_STEP
         self.per_mass = dt / p.effective_mass
         self.per_inertia = dt / ENGINE_INERTIA
         self.drag_per_speed2 = p.drag_factor * self.per_mass
         self.max_brake = p.grip * p.mass * GRAVITY
         self.clutch_limit = CLUTCH_CAPACITY * p.peak_torque
-        self.friction_span = p.redline_speed - p.idle_speed
-        weight = p.mass * GRAVITY
-        self.grip_front = p.grip * weight * p.front_load_fraction
-        self.grip_rear = p.grip * weight * (1.0 - p.front_load_fraction)
-        self.front_share = p.mass * p.cg_to_rear / p.wheelbase / self.grip_front
-        self.rear_share = p.mass * p.cg_to_front / p.wheelbase / self.grip_rear
         self.gears = {}
         for index, ratio in enumerate(p.overall_ratios):
             rho = abs(ratio) / p.wheel_radius
@@ -91,34 +64,6 @@ class OneCar:
                 ENGINE_INERTIA * rho * gain / dt,
                 p.grip * p.wheel_radius / (max(abs(ratio), 1e-6) * p.driveline_efficiency),
             )
-
-    def torque(self, w: float, throttle: float, running: bool) -> float:
-        """`powertrain.engine_torque` [N m] at engine speed `w` [rad/s]."""
-        p = self.p
-        governor = _clip((p.idle_speed - w) * IDLE_GOVERNOR_GAIN, 0.0, 1.0)
-        opening = max(throttle, governor) if running else 0.0
-        clamped = _clip(w, p.idle_speed, p.redline_speed)
-        curve = p.peak_torque - p.torque_curvature * (clamped - p.peak_torque_speed) ** 2
-        below_idle = _clip(w / p.idle_speed, 0.0, 1.0)
-        limiter = _clip((p.redline_speed + REV_LIMITER_BAND - w) / REV_LIMITER_BAND, 0.0, 1.0)
-        full = max(curve, 0.0) * below_idle * limiter
-        share = (
-            ENGINE_FRICTION_AT_IDLE
-            + (ENGINE_FRICTION_AT_REDLINE - ENGINE_FRICTION_AT_IDLE)
-            * (w - p.idle_speed)
-            / self.friction_span
-        )
-        friction = p.peak_torque * max(share, 0.0) * below_idle
-        return opening * full - (1.0 - opening) * friction
-
-    def axle_load(self, acceleration: float) -> float:
-        """`longitudinal.driven_axle_load` [N]."""
-        p = self.p
-        weight = p.mass * GRAVITY
-        transfer = p.cg_height / p.wheelbase * p.mass * acceleration
-        front = weight * p.front_load_fraction - transfer
-        rear = weight * (1.0 - p.front_load_fraction) + transfer
-        return max(front if p.front_drive else rear, 0.0)
 
     def advance(self, s, u, request: int) -> dict:
         """The new state's fields after one step from state `s` under controls `u`."""
@@ -212,7 +157,7 @@ class OneCar:
 
         # step_end
         free = speed + drive_dv
-        along = 0.0 if abs(free) <= friction else free - _sign(free) * friction
+        along = 0.0 if abs(free) <= friction else free - sign_of(free) * friction
         if speed >= 0.0:
             along = max(along, 0.0)
         new_speed = sign * along
@@ -222,17 +167,11 @@ class OneCar:
 
         # the turn and the move (kinematics)
         steer_angle = u.steer * p.max_steer_angle
-        yaw_rate, lateral_speed, turned = self._turn(new_speed, steer_angle)
+        yaw_rate, lateral_speed, turned = self.turn(new_speed, steer_angle)
         if end_slip == 0.0 and new_engine_speed > 0.0:
             new_engine_speed = max(new_engine_speed + sign * (turned - new_speed) * rho, 0.0)
-        heading = s.heading + dt * yaw_rate
-        mid = 0.5 * (s.heading + heading)
-        forward = s.speed + POSITION_SPEED_WEIGHT * (turned - s.speed)
-        cos_h, sin_h = math.cos(mid), math.sin(mid)
         return {
-            "x": s.x + dt * (forward * cos_h - lateral_speed * sin_h),
-            "y": s.y + dt * (forward * sin_h + lateral_speed * cos_h),
-            "heading": heading,
+            **self.moved(s, turned, lateral_speed, yaw_rate),
             "speed": turned,
             "lateral_speed": lateral_speed,
             "yaw_rate": yaw_rate,
@@ -242,7 +181,6 @@ class OneCar:
             "shift_remaining": remaining,
             "engine_running": running,
             "road_wheel_angle": steer_angle,
-            "odometer": s.odometer + dt * abs(forward),
         }
 
     def _capacity(self, engagement, acceleration, grip_factor, fraction) -> float:
@@ -283,7 +221,7 @@ class OneCar:
             direction = 1.0 if clutch >= 0.0 else -1.0
         first_dv, first_ds = self._slipping(q, direction, torque_w, capacity_w, drag, held)
         if direction * first_ds < 0.0:
-            share = _clip(abs(slip) / max(abs(first_ds), 1e-9), 0.0, 1.0)
+            share = clip(abs(slip) / max(abs(first_ds), 1e-9), 0.0, 1.0)
         else:
             share = 1.0
         then_dv, then_ds = self._slipping(q, -direction, torque_w, capacity_w, drag, held)
@@ -303,38 +241,3 @@ class OneCar:
         drive_dv = direction * capacity_v - drag
         slip_change = torque_w - direction * capacity_w * (1.0 + coupling) + rho * (drag + held)
         return drive_dv, slip_change
-
-    def _turn(self, speed: float, steer_angle: float) -> tuple[float, float, float]:
-        """`kinematics.turn` in floats."""
-        p, dt = self.p, self.dt
-        blend = _clip((speed - KINEMATIC_BELOW) / (DYNAMIC_ABOVE - KINEMATIC_BELOW), 0.0, 1.0)
-        tan_delta = math.tan(steer_angle)
-        kinematic = speed * tan_delta / p.wheelbase
-        v = max(speed, MIN_DYNAMIC_SPEED)
-        grip_front, grip_rear = self.grip_front, self.grip_rear
-        yaw_rate = v * tan_delta / (p.wheelbase + self.understeer * v * v)
-        slip_rear = 0.0
-        if blend > 0.0:
-            for _ in range(SATURATION_STEPS):
-                lateral_acceleration = v * yaw_rate
-                front = _clip(
-                    self.front_share * lateral_acceleration, -FORCE_SHARE_LIMIT, FORCE_SHARE_LIMIT
-                )
-                rear = _clip(
-                    self.rear_share * lateral_acceleration, -FORCE_SHARE_LIMIT, FORCE_SHARE_LIMIT
-                )
-                slip_front = grip_front / p.cornering_stiffness_front * math.atanh(front)
-                slip_rear = grip_rear / p.cornering_stiffness_rear * math.atanh(rear)
-                geometric = (
-                    v * (math.tan(steer_angle - slip_front) + math.tan(slip_rear)) / p.wheelbase
-                )
-                yaw_rate = 0.5 * (yaw_rate + geometric)
-        dynamic_lateral = p.cg_to_rear * yaw_rate - v * math.tan(slip_rear)
-        yaw_rate = blend * yaw_rate + (1.0 - blend) * kinematic
-        limit = p.grip * GRAVITY / max(abs(speed), 0.1)
-        yaw_rate = _clip(yaw_rate, -limit, limit)
-        lateral_speed = blend * dynamic_lateral + (1.0 - blend) * kinematic * p.cg_to_rear
-        slip_front = steer_angle - math.atan((lateral_speed + p.cg_to_front * yaw_rate) / v)
-        force_front = grip_front * math.tanh(p.cornering_stiffness_front * slip_front / grip_front)
-        along = yaw_rate * lateral_speed - force_front * math.sin(steer_angle) / p.mass
-        return yaw_rate, lateral_speed, speed + dt * blend * along

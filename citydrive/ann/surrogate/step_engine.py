@@ -36,9 +36,10 @@ from citydrive.ann.surrogate.step import (
     step_start,
 )
 from citydrive.ann.surrogate.step_model import PhaseNet, StepModel, shipped_step_model
+from citydrive.ann.surrogate.step_onecar import StepOneCar
 from citydrive.ann.surrogate.tables import FleetTables, OneCarTables
 from citydrive.cars.spec import CarSpec
-from citydrive.physics.mathops import ArrayMath, ScalarMath
+from citydrive.physics.mathops import ArrayMath
 from citydrive.physics.reference import Gearbox
 from citydrive.physics.types import (
     KEEP_GEAR,
@@ -118,7 +119,8 @@ class NetworkEngine:
     """The engine whose networks compute every step (see the module's docstring).
 
     Args:
-        car: one car, or several for `step_batch` over a mixed fleet (one car per entry).
+        car: one car for `step`, or a sequence for `step_batch` over a mixed fleet (one car
+            per entry).
         gearbox: "manual" or "automatic".
         model: the trained networks; by default the ones that ship with citydrive.
         ablate: replace every network's output by its training mean.
@@ -138,14 +140,15 @@ class NetworkEngine:
     ):
         if gearbox not in ("manual", "automatic"):
             raise ValueError(f"gearbox: expected 'manual' or 'automatic', got {gearbox!r}")
-        self.cars: tuple[CarSpec, ...] = (car,) if isinstance(car, CarSpec) else tuple(car)
+        single = isinstance(car, CarSpec)
+        self.cars: tuple[CarSpec, ...] = (car,) if single else tuple(car)
         self.car = self.cars[0]
         self.gearbox = gearbox
         self.automatic = gearbox == "automatic"
         self.model = model if model is not None else shipped_step_model()
         self.tables = (
             OneCarTables(self.car, self.automatic)
-            if len(self.cars) == 1
+            if single
             else FleetTables(self.cars, self.automatic)
         )
         self.params = self.tables.params
@@ -169,6 +172,16 @@ class NetworkEngine:
             [nets["slipping_acceleration"], nets["slipping_engine"]], constants, ablate
         )
         self._understeer = understeer_gradient(self.params)
+        self._one_car = (
+            StepOneCar(
+                self.tables,
+                self.automatic,
+                (self.locked, self.open, self.slipping),
+                self._understeer,
+            )
+            if single
+            else None
+        )
 
     def initial_state(self, x: float = 0.0, y: float = 0.0, heading: float = 0.0) -> VehicleState:
         """A car standing at (x, y) [m] facing `heading` [rad], idling in neutral."""
@@ -178,33 +191,23 @@ class NetworkEngine:
 
     def step(self, state: VehicleState, controls: Controls, dt: float) -> VehicleState:
         """The state `dt` [s] later."""
-        if len(self.cars) != 1:
+        if self._one_car is None:
             raise ValueError("a NetworkEngine built for several cars only steps batches")
         request = KEEP_GEAR if controls.gear_request is None else controls.gear_request
         for _ in range(_step_count(dt)):
-            state = VehicleState(**self._advance(state, controls, request, ScalarMath))
+            state = VehicleState(**self._one_car.advance(state, controls, request))
             request = KEEP_GEAR
         return state
 
     def step_batch(self, states: VehicleBatch, controls: ControlsBatch, dt: float) -> VehicleBatch:
         """The states of many cars `dt` [s] later."""
+        if self._one_car is not None:
+            raise ValueError("a NetworkEngine built for one car steps it with `step`")
         request = controls.gear_request
         for _ in range(_step_count(dt)):
-            states = VehicleBatch(**self._advance(states, controls, request, ArrayMath))
+            states = VehicleBatch(**self._advance(states, controls, request))
             request = np.full_like(request, KEEP_GEAR)
         return states
-
-    def _one(self, start) -> tuple[int, float, float]:
-        """Phase, acceleration per g and engine speed change of one car's step."""
-        phase = phase_of(start, ScalarMath)
-        if phase == LOCKED:
-            acceleration = float(self.locked.one(start.inputs, start.gear)[0])
-            if clutch_holds(start, acceleration, ScalarMath):
-                return LOCKED, acceleration, 0.0
-            phase = SLIPPING
-        nets = self.open if phase == OPEN else self.slipping
-        acceleration, change = nets.one(start.inputs, start.gear).tolist()
-        return phase, acceleration, change
 
     def _many(self, start) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Phases, accelerations per g and engine speed changes of a batch's step."""
@@ -225,11 +228,11 @@ class NetworkEngine:
                 acceleration[rows], change[rows] = out[:, 0], out[:, 1]
         return phase, acceleration, change
 
-    def _advance(self, s, u, request, xp) -> dict:
-        """The new state's fields, for one car (floats) or a batch (arrays)."""
-        p = self.params
+    def _advance(self, s, u, request) -> dict:
+        """The new batch's fields (the same step as `StepOneCar.advance`, on arrays)."""
+        p, xp = self.params, ArrayMath
         start = step_start(p, self.tables, s, u, request, self.automatic, xp)
-        phase, acceleration, change = (self._one if xp is ScalarMath else self._many)(start)
+        phase, acceleration, change = self._many(start)
         speed, engine_speed, running = step_end(p, start, phase, acceleration, change, xp)
         steer_angle = u.steer * p.max_steer_angle
         yaw_rate, lateral_speed, turned = turn(p, speed, steer_angle, self._understeer, STEP, xp)
