@@ -27,7 +27,8 @@ many rows a second the results file takes (each its own transaction, as a batch 
 them).
 
 The machine may be shared with other work: its load average is reported beside each run,
-and the best run of each executor (the one other work disturbed least) is compared too.
+the median of each repeat's ratios (its runs came minutes apart, under much the same load)
+and the best run of each executor (the one other work disturbed least) are compared.
 """
 
 from __future__ import annotations
@@ -242,8 +243,13 @@ def main(argv: list[str] | None = None) -> int:
         name: max(r["lessons_per_hour"] for r in runs if r["executor"] == name)
         for name, _ in executors
     }
+    paired_speedups = [r["speedup_over_1_worker"] for r in runs if r["executor"] == "pool-2"]
+    paired_ray = [r["throughput_vs_pool_2"] for r in runs if "throughput_vs_pool_2" in r]
     report = {
         "best_lessons_per_hour": best,
+        # the same repeat's runs came minutes apart: their ratios see the same load
+        "median_speedup_2_over_1": round(statistics.median(paired_speedups), 3),
+        "median_ray_over_pool_2": round(statistics.median(paired_ray), 3) if paired_ray else None,
         "best_speedup_2_over_1": round(best["pool-2"] / best["pool-1"], 3),
         "best_ray_over_pool_2": round(best["ray-local-2"] / best["pool-2"], 3)
         if "ray-local-2" in best

@@ -55,6 +55,8 @@ class FloatCar:
         self.grip_rear = p.grip * weight * (1.0 - p.front_load_fraction)
         self.front_share = p.mass * p.cg_to_rear / p.wheelbase / self.grip_front
         self.rear_share = p.mass * p.cg_to_front / p.wheelbase / self.grip_rear
+        self.front_slip_per = self.grip_front / p.cornering_stiffness_front
+        self.rear_slip_per = self.grip_rear / p.cornering_stiffness_rear
 
     def torque(self, w: float, throttle: float, running: bool) -> float:
         """`powertrain.engine_torque` [N m] at engine speed `w` [rad/s]."""
@@ -88,34 +90,35 @@ class FloatCar:
         """`kinematics.turn`: yaw rate [rad/s], lateral speed [m/s] and the speed after the
         step's cornering [m/s]."""
         p, dt = self.p, self.dt
-        blend = clip((speed - KINEMATIC_BELOW) / (DYNAMIC_ABOVE - KINEMATIC_BELOW), 0.0, 1.0)
+        wheelbase = p.wheelbase
+        blend = (speed - KINEMATIC_BELOW) / (DYNAMIC_ABOVE - KINEMATIC_BELOW)
+        blend = 0.0 if blend < 0.0 else 1.0 if blend > 1.0 else blend
         tan_delta = math.tan(steer_angle)
-        kinematic = speed * tan_delta / p.wheelbase
+        kinematic = speed * tan_delta / wheelbase
         v = max(speed, MIN_DYNAMIC_SPEED)
-        grip_front, grip_rear = self.grip_front, self.grip_rear
-        yaw_rate = v * tan_delta / (p.wheelbase + self.understeer * v * v)
+        yaw_rate = v * tan_delta / (wheelbase + self.understeer * v * v)
         slip_rear = 0.0
         if blend > 0.0:
+            front_share, rear_share = self.front_share, self.rear_share
+            front_slip_per, rear_slip_per = self.front_slip_per, self.rear_slip_per
+            limit, tan, atanh = FORCE_SHARE_LIMIT, math.tan, math.atanh
             for _ in range(SATURATION_STEPS):
                 lateral_acceleration = v * yaw_rate
-                front = clip(
-                    self.front_share * lateral_acceleration, -FORCE_SHARE_LIMIT, FORCE_SHARE_LIMIT
-                )
-                rear = clip(
-                    self.rear_share * lateral_acceleration, -FORCE_SHARE_LIMIT, FORCE_SHARE_LIMIT
-                )
-                slip_front = grip_front / p.cornering_stiffness_front * math.atanh(front)
-                slip_rear = grip_rear / p.cornering_stiffness_rear * math.atanh(rear)
-                geometric = (
-                    v * (math.tan(steer_angle - slip_front) + math.tan(slip_rear)) / p.wheelbase
-                )
+                front = front_share * lateral_acceleration
+                front = -limit if front < -limit else limit if front > limit else front
+                rear = rear_share * lateral_acceleration
+                rear = -limit if rear < -limit else limit if rear > limit else rear
+                slip_front = front_slip_per * atanh(front)
+                slip_rear = rear_slip_per * atanh(rear)
+                geometric = v * (tan(steer_angle - slip_front) + tan(slip_rear)) / wheelbase
                 yaw_rate = 0.5 * (yaw_rate + geometric)
         dynamic_lateral = p.cg_to_rear * yaw_rate - v * math.tan(slip_rear)
         yaw_rate = blend * yaw_rate + (1.0 - blend) * kinematic
         limit = p.grip * GRAVITY / max(abs(speed), 0.1)
-        yaw_rate = clip(yaw_rate, -limit, limit)
+        yaw_rate = -limit if yaw_rate < -limit else limit if yaw_rate > limit else yaw_rate
         lateral_speed = blend * dynamic_lateral + (1.0 - blend) * kinematic * p.cg_to_rear
         slip_front = steer_angle - math.atan((lateral_speed + p.cg_to_front * yaw_rate) / v)
+        grip_front = self.grip_front
         force_front = grip_front * math.tanh(p.cornering_stiffness_front * slip_front / grip_front)
         along = yaw_rate * lateral_speed - force_front * math.sin(steer_angle) / p.mass
         return yaw_rate, lateral_speed, speed + dt * blend * along

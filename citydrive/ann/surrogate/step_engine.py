@@ -97,14 +97,19 @@ class FoldedNets:
         self.hidden = start
         self.means = np.array([net.output_mean for net in nets])
         self.ablate = ablate
+        self._first_car = {
+            index - 1: (self.hidden_bias[0, index], self.output_bias[0, index])
+            for index in range(self.hidden_bias.shape[1])
+        }
 
     def one(self, inputs: Sequence[float], gear: int) -> np.ndarray:
         """The nets' outputs for one car's varying inputs in gear `gear`."""
         if self.ablate:
             return self.means
+        hidden_bias, output_bias = self._first_car[gear]
         z = self.matrix @ np.array(inputs)
-        t = np.tanh(z[: self.hidden] + self.hidden_bias[0, gear + 1])
-        return z[self.hidden :] + self.output_bias[0, gear + 1] + t @ self.output_weights
+        t = np.tanh(z[: self.hidden] + hidden_bias)
+        return z[self.hidden :] + output_bias + t @ self.output_weights
 
     def many(self, inputs: np.ndarray, cars: np.ndarray, gear: np.ndarray) -> np.ndarray:
         """(samples, nets) for (samples, varying inputs) of the batch rows `cars`."""
@@ -263,6 +268,8 @@ class NetworkEngine:
 
 
 def _step_count(dt: float) -> int:
+    if dt == STEP:
+        return 1
     count = round(dt / STEP)
     if count < 1 or abs(count * STEP - dt) > 1e-9:
         raise ValueError(f"dt: the network engine steps {STEP} s or whole multiples, got {dt!r}")

@@ -105,11 +105,14 @@ class StepOneCar(FloatCar):
             restart = not s.engine_running and (u.clutch >= RESTART_CLUTCH or gear == NEUTRAL)
         running = s.engine_running or restart
         w = max(s.engine_speed, p.idle_speed) if restart else s.engine_speed
-        possible = 0.0
-        for _ in range(SUBSTEPS_PER_STEP):
-            possible = possible + (1.0 if gear != NEUTRAL and remaining <= 0.0 else 0.0)
-            remaining = max(remaining - self.h, 0.0)
-        fraction = possible / SUBSTEPS_PER_STEP
+        if remaining <= 0.0:  # no gear change under way: the countdown stays at 0
+            fraction, remaining = (0.0 if gear == NEUTRAL else 1.0), 0.0
+        else:
+            possible = 0.0
+            for _ in range(SUBSTEPS_PER_STEP):
+                possible = possible + (1.0 if gear != NEUTRAL and remaining <= 0.0 else 0.0)
+                remaining = max(remaining - self.h, 0.0)
+            fraction = possible / SUBSTEPS_PER_STEP
 
         # the network's inputs (step_start)
         ratio, rho, grip_factor, locked, braking = self.gears[gear]
