@@ -25,6 +25,8 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=defaults.steps)
     parser.add_argument("--samples", type=int, default=defaults.samples)
     parser.add_argument("--hidden", type=int, default=defaults.hidden)
+    parser.add_argument("--slipping-hidden", type=int, default=defaults.slipping_hidden)
+    parser.add_argument("--slipping-samples", type=int, default=defaults.slipping_samples)
     parser.add_argument("--epochs", type=int, default=defaults.epochs)
     parser.add_argument("--scg-epochs", type=int, default=defaults.scg_epochs)
     parser.add_argument("--leave-out", action="append", default=[], help="train without this car")
@@ -35,6 +37,8 @@ def main() -> None:
         steps=args.steps,
         samples=args.samples,
         hidden=args.hidden,
+        slipping_hidden=args.slipping_hidden,
+        slipping_samples=args.slipping_samples,
         epochs=args.epochs,
         scg_epochs=args.scg_epochs,
     )

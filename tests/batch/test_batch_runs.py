@@ -16,6 +16,7 @@ from pathlib import Path
 import pytest
 import ray
 import yaml
+from fake_tasks import FakeTask
 
 from citydrive.batch.executor import ProcessPool
 from citydrive.batch.ray_executor import RayExecutor
@@ -57,7 +58,11 @@ def batch_file(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="module")
 def ray_cluster():
-    ray.init(num_cpus=2, include_dashboard=False, logging_level="WARNING")
+    # the workers (and their fork servers) import the fake tasks from here
+    here = str(Path(__file__).parent)
+    path = os.pathsep.join(p for p in (here, os.environ.get("PYTHONPATH")) if p)
+    runtime_env = {"env_vars": {"PYTHONPATH": path}}
+    ray.init(num_cpus=2, include_dashboard=False, logging_level="WARNING", runtime_env=runtime_env)
     yield
     ray.shutdown()
 
@@ -113,6 +118,18 @@ def test_the_rows_are_the_same_on_ray(one_worker, batch_file, tmp_path, ray_clus
     run = run_batch(expand(load_batch(batch_file), tmp_path), tmp_path, executor)
     assert run.ran == 4 and ray.is_initialized()
     assert results(tmp_path) == results(one_worker[0])
+
+
+def test_a_ray_worker_that_dies_is_a_row_with_its_error_and_is_replaced(ray_cluster):
+    executor = RayExecutor(None)
+    tasks = [FakeTask("dies", kill_worker=True)] + [FakeTask(f"t{i}", 0.2) for i in range(4)]
+    rows = {row["key"]: row for row in executor.run(tasks)}
+    actors = len(executor._actors)
+    executor.close()
+    assert set(rows) == {"dies", "t0", "t1", "t2", "t3"}
+    assert "the Ray task failed" in rows["dies"]["error"]
+    assert all(rows[f"t{i}"]["error"] is None for i in range(4))
+    assert actors == 2
 
 
 def test_a_rerun_skips_the_lessons_done_and_runs_the_failed_one_again(one_worker, batch_file):
