@@ -25,6 +25,8 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=defaults.steps)
     parser.add_argument("--samples", type=int, default=defaults.samples)
     parser.add_argument("--hidden", type=int, default=defaults.hidden)
+    parser.add_argument("--locked-hidden", type=int, default=defaults.locked_hidden)
+    parser.add_argument("--locked-samples", type=int, default=defaults.locked_samples)
     parser.add_argument("--slipping-hidden", type=int, default=defaults.slipping_hidden)
     parser.add_argument("--slipping-samples", type=int, default=defaults.slipping_samples)
     parser.add_argument("--epochs", type=int, default=defaults.epochs)
@@ -37,6 +39,8 @@ def main() -> None:
         steps=args.steps,
         samples=args.samples,
         hidden=args.hidden,
+        locked_hidden=args.locked_hidden,
+        locked_samples=args.locked_samples,
         slipping_hidden=args.slipping_hidden,
         slipping_samples=args.slipping_samples,
         epochs=args.epochs,

@@ -90,6 +90,29 @@ def replay(engine: Engine, start: VehicleState, controls: Sequence[Controls]) ->
     return states
 
 
+HORIZON_TICKS = 100
+"""Ticks of each re-anchored stretch of `ReplayComparison.horizon_speed_rms` [-]."""
+YARDSTICK_SUBSTEPS = 8
+"""Substeps of the reference's yardstick run (its default is 4) [-]."""
+
+
+def horizon_speed_errors(
+    engine: Engine, reference: Sequence[VehicleState], start: VehicleState, controls
+) -> list[float]:
+    """Speed differences [m/s] of `engine` against the `reference` states when it restarts
+    from the reference's state every `HORIZON_TICKS` ticks (from `start` at first)."""
+    errors = []
+    for first in range(0, len(controls), HORIZON_TICKS):
+        anchor = start if first == 0 else reference[first - 1]
+        stretch = replay(engine, anchor, controls[first : first + HORIZON_TICKS])
+        errors += [b.speed - a.speed for a, b in zip(reference[first:], stretch, strict=False)]
+    return errors
+
+
+def _rms(values: Sequence[float]) -> float:
+    return math.sqrt(sum(v * v for v in values) / len(values))
+
+
 @dataclass(frozen=True)
 class ReplayComparison:
     """A recorded drive replayed through both engines from the same start."""
@@ -112,6 +135,14 @@ class ReplayComparison:
     gear_mismatch_ticks: int
     stall_mismatch_ticks: int
     """Ticks where one engine's engine runs and the other's has stalled."""
+    horizon_speed_rms: float
+    """RMS of the speed difference when the surrogate restarts from the reference's state
+    every `HORIZON_TICKS` ticks [m/s]: the error of a 10 s prediction, without the drift a
+    whole lesson open-loop accumulates where the speed a car settles at barely depends on
+    its force balance."""
+    yardstick_speed_rms: float
+    """The same open-loop figure for the reference with `YARDSTICK_SUBSTEPS` substeps
+    against its own default [m/s]: how far the drive is from repeatable at all."""
 
 
 def compare_replay(
@@ -138,12 +169,16 @@ def compare_replay(
     reference = replay(reference_engine, reference_engine.initial_state(*pose), controls)
     surrogate = replay(surrogate_engine, surrogate_engine.initial_state(*pose), controls)
     speed_errors = [a.speed - b.speed for a, b in zip(reference, surrogate, strict=True)]
+    start = reference_engine.initial_state(*pose)
+    horizon = horizon_speed_errors(surrogate_engine, reference, start, controls)
+    finer = PhysicsEngine(car, gearbox=gearbox, substeps=YARDSTICK_SUBSTEPS)
+    yardstick = replay(finer, finer.initial_state(*pose), controls)
     drifts = [math.hypot(a.x - b.x, a.y - b.y) for a, b in zip(reference, surrogate, strict=True)]
     heading = surrogate[-1].heading - reference[-1].heading
     return ReplayComparison(
         ticks=len(controls),
         distance=reference[-1].odometer,
-        speed_rms=math.sqrt(sum(e * e for e in speed_errors) / len(speed_errors)),
+        speed_rms=_rms(speed_errors),
         speed_max=max(abs(e) for e in speed_errors),
         final_position_drift=drifts[-1],
         max_position_drift=max(drifts),
@@ -154,5 +189,9 @@ def compare_replay(
         ),
         stall_mismatch_ticks=sum(
             a.engine_running != b.engine_running for a, b in zip(reference, surrogate, strict=True)
+        ),
+        horizon_speed_rms=_rms(horizon),
+        yardstick_speed_rms=_rms(
+            [a.speed - b.speed for a, b in zip(reference, yardstick, strict=True)]
         ),
     )

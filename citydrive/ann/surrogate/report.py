@@ -46,15 +46,17 @@ def replay_table(rows: Sequence[tuple[str, ReplayComparison]]) -> str:
     lines = [
         f"| log | ticks | distance [m] | speed RMS [m/s] (goal <= {REPLAY_SPEED_GOAL:g}) | "
         "max speed diff. [m/s] | end position drift [m] | max drift [m] | odometer diff. [m] | "
-        "end heading diff. [deg] |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "end heading diff. [deg] | 10 s horizon speed RMS [m/s] | reference 8 against 4 "
+        "substeps, speed RMS [m/s] |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for name, r in rows:
         verdict = "ok" if r.speed_rms <= REPLAY_SPEED_GOAL else "MISS"
         lines.append(
             f"| {name} | {r.ticks} | {r.distance:.0f} | {r.speed_rms:.3f} {verdict} | "
             f"{r.speed_max:.2f} | {r.final_position_drift:.1f} | {r.max_position_drift:.1f} | "
-            f"{r.distance_difference:+.1f} | {57.29578 * r.final_heading_difference:+.1f} |"
+            f"{r.distance_difference:+.1f} | {57.29578 * r.final_heading_difference:+.1f} | "
+            f"{r.horizon_speed_rms:.3f} | {r.yardstick_speed_rms:.3f} |"
         )
     return "\n".join(lines)
 

@@ -56,6 +56,12 @@ def network_engine_report(
         "ablation_acceleration_worst_pct": _number(max(r.worst for _, r in ablation)),
         "ablation_acceleration_best_pct": _number(min(r.worst for _, r in ablation)),
         "replay_worst_speed_rms_m_s": max((r.speed_rms for _, r in replays), default=None),
+        "replay_worst_horizon_speed_rms_m_s": max(
+            (r.horizon_speed_rms for _, r in replays), default=None
+        ),
+        "reference_yardstick_worst_speed_rms_m_s": max(
+            (r.yardstick_speed_rms for _, r in replays), default=None
+        ),
         "acceleration": acceleration_json(accel),
         "ablation": acceleration_json(ablation),
         "replays": replay_json(replays),

@@ -51,6 +51,15 @@ class StepSettings:
     """Neurons of the slipping phase's nets (the phase with the most within-step change)."""
     slipping_samples: int = 10000
     """Training samples of each slipping net [-]."""
+    locked_hidden: int = 20
+    """Neurons of the locked phase's net."""
+    locked_samples: int = 20000
+    """Training samples of the locked net [-]."""
+    cruise_emphasis: float = 0.02
+    """The locked net's sample is half drawn evenly and half with weight
+    1 / (|acceleration| + this)^2 [g]: at a steady cruise the restoring force is weak, so a
+    bias of 1e-4 g moves the speed the car settles at by about 0.1 m/s, and the steps near
+    zero acceleration need a larger share than an even draw gives them."""
     epochs: int = 100
     """Maximum Levenberg-Marquardt epochs per net."""
     scg_epochs: int = 300
@@ -72,6 +81,17 @@ def net_rows(data: Steps, name: str) -> tuple[np.ndarray, np.ndarray]:
     if phase == "slipping":
         rows &= ~data.ends_locked
     return np.nonzero(rows)[0], data.targets[:, 1]
+
+
+def cruise_weighted_sample(
+    acceleration: np.ndarray, total: int, emphasis: float, rng: np.random.Generator
+) -> np.ndarray:
+    """Indices of `total` samples (all if fewer), half drawn evenly and half with weight
+    1 / (|acceleration| + `emphasis`)^2 (see `StepSettings.cruise_emphasis`)."""
+    weight = 1.0 / (np.abs(acceleration) + emphasis) ** 2
+    chance = 0.5 * weight / weight.sum() + 0.5 / len(acceleration)
+    size = min(total, len(acceleration))
+    return rng.choice(len(acceleration), size=size, replace=False, p=chance / chance.sum())
 
 
 def linear_start(
@@ -103,12 +123,14 @@ def train_net(
 ) -> tuple[PhaseNet, dict]:
     """Train net `name` on a balanced sample of its steps; the net and its record."""
     rows, targets = net_rows(data, name)
-    slipping = name.startswith("slipping")
-    hidden = s.slipping_hidden if slipping else s.hidden
-    samples = s.slipping_samples if slipping else s.samples
-    chosen = rows[
-        balanced_sample(data.regime[rows], round(samples * (1 + s.validation_share)), rng)
-    ]
+    phase = name.split("_")[0]
+    hidden = {"slipping": s.slipping_hidden, "locked": s.locked_hidden}.get(phase, s.hidden)
+    samples = {"slipping": s.slipping_samples, "locked": s.locked_samples}.get(phase, s.samples)
+    total = round(samples * (1 + s.validation_share))
+    if phase == "locked":
+        chosen = rows[cruise_weighted_sample(targets[rows], total, s.cruise_emphasis, rng)]
+    else:
+        chosen = rows[balanced_sample(data.regime[rows], total, rng)]
     x, y = data.inputs[chosen], targets[chosen][:, None]
     low, high = data.inputs[rows].min(axis=0), data.inputs[rows].max(axis=0)
     scaled = _scaled(x, low, high)
