@@ -115,7 +115,7 @@ def run_train_step(args: argparse.Namespace, cars) -> int:
 
     sizes = _sizes(args)
     if "samples" in sizes:
-        sizes["slipping_samples"] = sizes["samples"]
+        sizes["slipping_samples"] = sizes["locked_samples"] = sizes["samples"]
     settings = StepSettings(seed=args.seed, **sizes)
     out = args.out or STEP_WEIGHTS
 

@@ -24,7 +24,18 @@ from citydrive.cli import ann_command
 from citydrive.physics.acceleration import acceleration_run
 from citydrive.physics.types import Controls, ControlsBatch, VehicleBatch
 
-TINY = StepSettings(fleet_size=6, steps=120, samples=300, hidden=3, epochs=2, scg_epochs=2)
+TINY = StepSettings(
+    fleet_size=6,
+    steps=120,
+    samples=300,
+    hidden=3,
+    locked_samples=300,
+    locked_hidden=3,
+    slipping_samples=300,
+    slipping_hidden=3,
+    epochs=2,
+    scg_epochs=2,
+)
 
 
 @pytest.fixture(scope="module")
