@@ -1,8 +1,9 @@
 """The signs at the junctions, read from the network's link states (`world.link_states`, the
 one vocabulary of what a stop line asks): a stop sign where the links stop first, a give-way
 sign where they give way, a crossroads sign where no road has priority (right before left)
-and a priority-road sign on a road with priority over a road that gives way. Approaches
-with traffic lights get no sign: their lights stand there. No pygame."""
+and a priority-road sign on a road with priority over a road that gives way. An approach
+with traffic lights gets a traffic-signals-ahead sign some way before its lights instead
+(the lights themselves say who goes). No pygame."""
 
 from __future__ import annotations
 
@@ -15,7 +16,12 @@ SIGN_SIDE = 1.2
 """A sign stands this far right of the road's edge [m]."""
 SIGN_BACK = 1.5
 """... and this far before the stop line [m]."""
-SIGN_KINDS = ("stop", "give_way", "crossroads", "priority")
+SIGNALS_BACK = 50.0
+"""A traffic-signals-ahead sign stands this far before the stop line, or half way along a
+shorter road [m]."""
+STOP_LINE_KINDS = ("stop", "give_way", "crossroads", "priority")
+"""The signs at a stop line that say who goes first."""
+SIGN_KINDS = (*STOP_LINE_KINDS, "signals")
 
 
 @dataclass(frozen=True)
@@ -51,7 +57,7 @@ def approach_kind(states: set[str], junction_yields: bool) -> str | None:
 
 
 def junction_signs(geometry) -> list[Sign]:
-    """Every sign of the network, one per car approach to a junction."""
+    """Every sign of the network, at most one per car approach to a junction."""
     signs = []
     for node in geometry.net.getNodes():
         approaches = {}
@@ -59,7 +65,10 @@ def junction_signs(geometry) -> list[Sign]:
             if edge.isSpecial() or not edge.allows("passenger"):
                 continue
             links = geometry.edge_connections(edge.getID())
-            if any(link.tls_id for link in links) or not links:
+            if not links:
+                continue
+            if any(link.tls_id for link in links):
+                signs.append(_placed(geometry, "signals", edge.getID(), node.getID()))
                 continue
             approaches[edge.getID()] = {link.state for link in links if link.passenger}
         yields = any("M" not in states for states in approaches.values())
@@ -73,7 +82,8 @@ def junction_signs(geometry) -> list[Sign]:
 def _placed(geometry, kind: str, edge_id: str, junction_id: str) -> Sign:
     lane = geometry.edge_lanes(edge_id)[0]
     info = geometry.lane(lane)
-    x, y, heading = geometry.lane_pose(lane, max(info.length - SIGN_BACK, 0.0))
+    back = SIGNALS_BACK if kind == "signals" else SIGN_BACK
+    x, y, heading = geometry.lane_pose(lane, max(info.length - back, 0.5 * info.length))
     side = info.width / 2 + SIGN_SIDE
     return Sign(
         kind,

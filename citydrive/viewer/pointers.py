@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import pygame
 
 from citydrive.rules.book import COMFORT_DECELERATION, RED_AHEAD_MARGIN
+from citydrive.viewer.junction_signs import STOP_LINE_KINDS
 from citydrive.viewer.palette import HUD_PANEL, HUD_TEXT, POINTER_RING, SIGNAL_OUTLINE
 from citydrive.viewer.signals import lamp_colour
 
@@ -39,7 +40,7 @@ class Target:
     """A light or sign ahead that the candidate must be able to see."""
 
     kind: str
-    """'signal', or a sign kind (`junction_signs.SIGN_KINDS`)."""
+    """'signal', or a stop line's sign kind (`junction_signs.STOP_LINE_KINDS`)."""
     x: float
     """[m]"""
     y: float
@@ -55,7 +56,7 @@ class TargetFinder:
 
     def __init__(self, heads: Sequence, signs: Sequence):
         self.heads = {(h.tls_id, h.link_index): h for h in heads}
-        self.signs = {(s.edge_id, s.junction_id): s for s in signs}
+        self.signs = {(s.edge_id, s.junction_id): s for s in signs if s.kind in STOP_LINE_KINDS}
 
     def targets(self, snapshot) -> list[Target]:
         """The next signal on the route and the sign at the next stop line, if within

@@ -17,10 +17,11 @@ from citydrive.rules.book import COMFORT_DECELERATION, RED_AHEAD_MARGIN
 from citydrive.viewer import palette
 from citydrive.viewer.frame import ViewFrame
 from citydrive.viewer.hud_layout import hud_layout
-from citydrive.viewer.junction_signs import approach_kind, junction_signs
+from citydrive.viewer.junction_signs import SIGNALS_BACK, approach_kind, junction_signs
 from citydrive.viewer.lane_arrows import ARROW_BACK, ARROW_LENGTH
+from citydrive.viewer.perspective_roadside import SIGN_HEIGHT
 from citydrive.viewer.pointers import visible
-from citydrive.viewer.scene import SceneRenderer
+from citydrive.viewer.scene import TARGET_HEIGHT, SceneRenderer
 from citydrive.viewer.sign_icons import RED
 from citydrive.viewer.street_labels import street_labels
 
@@ -85,7 +86,22 @@ def test_signs_come_from_the_link_states(geometry):
         for c in geometry.edge_connections(e)
         if c.tls_id
     }
-    assert not any(s.junction_id in signalled and s.kind != "priority" for s in signs)
+    at_lights = {s.kind for s in signs if s.junction_id in signalled}
+    assert at_lights <= {"priority", "signals"}
+    # every approach with traffic lights has one traffic-signals-ahead sign, at the right of
+    # the road before its lights; no other approach has one
+    approaches = {
+        e for e in geometry.passenger_edges if any(c.tls_id for c in geometry.edge_connections(e))
+    }
+    warned = [s for s in signs if s.kind == "signals"]
+    assert len(warned) == len(approaches) > 0 and {s.edge_id for s in warned} == approaches
+    for sign in warned:
+        lane = geometry.edge_lanes(sign.edge_id)[0]
+        stop = geometry.stop_line(lane)
+        assert math.dist(stop, (sign.x, sign.y)) == pytest.approx(SIGNALS_BACK, abs=3.0)
+        x, y, heading = geometry.lane_pose(lane, geometry.lane(lane).length - SIGNALS_BACK)
+        right = (sign.x - x) * math.sin(heading) - (sign.y - y) * math.cos(heading)
+        assert right > geometry.lane(lane).width / 2
     assert approach_kind({"s"}, True) == "stop"
     assert approach_kind({"M", "m"}, True) == "priority"  # left turns give way on a main road
     assert approach_kind({"M"}, False) is None
@@ -105,6 +121,34 @@ def test_a_stop_sign_stands_beside_the_road_in_the_map_and_chase_views(renderer,
         assert pixel(surface, (x, y + 3)) == RED, kind
 
 
+def test_a_traffic_signals_sign_stands_before_the_lights_in_each_camera(renderer, geometry):
+    sign = next(s for s in junction_signs(geometry) if s.kind == "signals")
+    c, s = math.cos(sign.heading), math.sin(sign.heading)
+    ego = VehicleState(x=sign.x - 20.0 * c, y=sign.y - 20.0 * s, heading=sign.heading)
+    lamps = {palette.SIGNAL_COLOURS[name] for name in ("red", "amber", "green")}
+
+    def around(surface, point, reach):
+        x, y = round(point[0]), round(point[1])
+        return {
+            pixel(surface, (x + dx, y + dy))
+            for dx in range(-reach, reach + 1)
+            for dy in range(-reach, reach + 1)
+        }
+
+    surface, camera = draw(renderer, ViewFrame(0.0, ego), "map", zoom=16.0)
+    seen = around(surface, camera.to_screen(sign.x, sign.y), 20)
+    assert lamps <= seen and RED in seen
+    surface, camera = draw(renderer, ViewFrame(0.0, ego), "chase")
+    assert RED in around(surface, camera.to_screen(sign.x, sign.y), 8)
+    surface, camera = draw(renderer, ViewFrame(0.0, ego), "first-person")
+    seen = around(surface, camera.to_screen(sign.x, sign.y, SIGN_HEIGHT), 25)
+    assert lamps <= seen and RED in seen
+    # seen from the other side of the road: the sign's grey back, no lamps
+    back = VehicleState(x=sign.x + 20.0 * c, y=sign.y + 20.0 * s, heading=sign.heading + math.pi)
+    surface, camera = draw(renderer, ViewFrame(0.0, back), "first-person")
+    assert not lamps & around(surface, camera.to_screen(sign.x, sign.y, SIGN_HEIGHT), 25)
+
+
 def test_street_names_are_the_networks(renderer, geometry):
     edg = data_folder("networks") / "artificial-city" / "artificial-city.edg.xml"
     names = {e.get("name") for e in ET.parse(edg).getroot().iter("edge")} - {None}
@@ -118,7 +162,7 @@ def test_street_names_are_the_networks(renderer, geometry):
     assert palette.STREET_LABEL_PLATE in around
 
 
-@pytest.mark.parametrize("kind", ["map", "chase"])
+@pytest.mark.parametrize("kind", ["map", "chase", "first-person"])
 def test_lights_and_signs_the_advice_could_speak_about_are_seen_or_pointed_at(
     renderer, recorded, kind
 ):
@@ -135,7 +179,10 @@ def test_lights_and_signs_the_advice_could_speak_about_are_seen_or_pointed_at(
         _, camera = draw(renderer, frame, kind)
         pointed = renderer.pointers.pointed
         for target in targets:
-            point = camera.to_screen(target.x, target.y)
+            if kind == "first-person":
+                point = camera.to_screen(target.x, target.y, TARGET_HEIGHT)
+            else:
+                point = camera.to_screen(target.x, target.y)
             assert visible(point, SIZE, keep_clear) or target in pointed, (tick.t, target)
             checked.add(target.kind)
     assert checked == {"signal", "stop"}
@@ -147,5 +194,5 @@ def test_lights_and_signs_the_advice_could_speak_about_are_seen_or_pointed_at(
     )
     state = replace(tick.state, heading=tick.state.heading + math.pi)
     draw(renderer, ViewFrame(tick.t, state, tick.snapshot), kind, zoom=16.0)
-    if kind == "chase":
+    if kind != "map":
         assert [t.kind for t in renderer.pointers.pointed] == ["signal"]
