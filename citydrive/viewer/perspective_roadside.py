@@ -172,11 +172,13 @@ def draw_sign(surface: pygame.Surface, camera, sign, icons) -> None:
 
 
 def in_view(camera, x: float, y: float) -> float | None:
-    """The depth [m] of a roadside thing at (x, y) if it may show, else None."""
+    """The distance from the eye [m] of a roadside thing at (x, y) if it may show, else
+    None: the measure vehicles are sorted by too (`BodyBatch.distance`), so that all of them
+    are drawn far to near in one order."""
     right, _, forward = camera.camera_frame(_point(x, y))
     forward, right = float(forward), float(right)
     if forward < NEAR or forward > RANGE:
         return None
     if abs(right) > (forward + 4.0) * math.tan(camera.field_of_view / 2) * 1.1 + 4.0:
         return None
-    return forward
+    return math.hypot(forward, right)

@@ -89,12 +89,21 @@ class SceneRenderer:
 
     @classmethod
     def for_lesson(cls, info) -> SceneRenderer:
-        """A renderer for a lesson's `LessonInfo` (its geometry, car and route)."""
+        """A renderer for a lesson's `LessonInfo` (its geometry, its route, and its car: size,
+        rev limit and the driver's eye height and field of view)."""
         car = info.car
         path = None
         if info.route:
             path = RoutePath(info.geometry, info.route, path_turn_radius(car), car)
-        return cls(info.geometry, car.length, car.width, car.redline_speed * RPM_PER_RAD_S, path)
+        return cls(
+            info.geometry,
+            car.length,
+            car.width,
+            car.redline_speed * RPM_PER_RAD_S,
+            path,
+            eye_height=car.eye_height,
+            field_of_view=car.field_of_view,
+        )
 
     def camera(self, size: tuple[int, int], zoom: float = DEFAULT_ZOOM, kind: str = "map"):
         """A camera named `kind` (`cameras.CAMERA_NAMES`) for a surface of `size` [px];

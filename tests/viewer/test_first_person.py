@@ -189,3 +189,70 @@ def test_the_mirror_shows_the_vehicle_behind(renderer, geometry, recorded):
         for mx in range(mirror.left, mirror.right, 2)
         for my in range(mirror.top, mirror.bottom, 2)
     }
+
+
+@pytest.mark.parametrize("near_first", [True, False])
+def test_a_nearer_vehicle_is_drawn_over_a_farther_one(renderer, geometry, recorded, near_first):
+    """Far to near, whatever order the snapshot lists them in: a car 15 m ahead covers the
+    lorry 30 m ahead in the same lane, whose rear still shows above the car's roof."""
+    lane = "J14_J11_0"
+    ego = seat(geometry, lane, 100.0)
+    near = NearbyVehicle("bg-near", *geometry.lane_pose(lane, 115.0), 5.0, 4.5, 1.8, 0)
+    far = NearbyVehicle("bg-lorry", *geometry.lane_pose(lane, 130.0), 5.0, 12.0, 2.5, 0)
+    assert colour_index(near.id) != colour_index(far.id)
+    cars = [near, far] if near_first else [far, near]
+    surface, camera = draw(renderer, ViewFrame(0.0, ego, snapshot_of(recorded, cars)))
+    c, s = math.cos(near.heading), math.sin(near.heading)
+    near_rear = (near.x - 2.26 * c, near.y - 2.26 * s)
+    far_rear = (far.x - 6.01 * c, far.y - 6.01 * s)
+    near_ink, far_ink = (FACE_INKS[colour_index(v.id) * 10] for v in (near, far))
+    # the top of the car's rear, just under its body's top: where the lorry's rear is too
+    assert pixel(surface, camera.to_screen(*near_rear, 0.85)) == near_ink
+    assert pixel(surface, camera.to_screen(*far_rear, 2.6)) == far_ink
+
+
+def test_a_vehicle_in_front_of_a_sign_hides_it_and_one_behind_it_does_not(
+    renderer, geometry, recorded, monkeypatch
+):
+    sign = next(s for s in junction_signs(geometry) if s.kind == "stop")
+    lane = geometry.start_lane(sign.edge_id)
+    ego = seat(geometry, lane, geometry.lane(lane).length - 30.0)
+    empty, camera = draw(renderer, ViewFrame(0.0, ego, snapshot_of(recorded)))
+    face = camera.to_screen(sign.x, sign.y, SIGN_HEIGHT)
+    face = (face[0], face[1] + 3)
+    assert pixel(empty, face) == RED
+    ex, ey = camera.eye
+
+    def lorry_at(share):
+        """A lorry on the line from the eye to the sign, `share` of the way there."""
+        x, y = ex + share * (sign.x - ex), ey + share * (sign.y - ey)
+        lorry = NearbyVehicle("bg-lorry", x, y, ego.heading, 0.0, 8.0, 2.5, 0)
+        surface, _ = draw(renderer, ViewFrame(0.0, ego, snapshot_of(recorded, [lorry])))
+        return pixel(surface, face)
+
+    inks = {FACE_INKS[colour_index("bg-lorry") * 10 + k] for k in range(5)}
+    assert lorry_at(0.5) in inks  # half way: it hides the sign
+    assert lorry_at(1.6) == RED  # beyond the sign: the sign stands in front of it ...
+    monkeypatch.setattr(renderer.perspective, "signs", [])
+    assert lorry_at(1.6) in inks  # ... though it covers that spot
+
+
+def test_the_route_is_a_path_on_the_road_ahead(renderer, recorded):
+    path = renderer.route_path
+    along = 100.0
+    x, y, heading = path.pose_at(along)
+    frame = ViewFrame(0.0, VehicleState(x=x, y=y, heading=heading), snapshot_of(recorded))
+    surface, camera = draw(renderer, replace(frame, along=along))
+    ahead = path.pose_at(along + 20.0)
+    assert pixel(surface, camera.to_screen(ahead.x, ahead.y)) == palette.ROUTE_ON_ROAD
+    surface, camera = draw(renderer, frame)  # no route position: no path
+    assert pixel(surface, camera.to_screen(ahead.x, ahead.y)) != palette.ROUTE_ON_ROAD
+
+
+def test_the_eye_height_and_field_of_view_come_from_the_car(recorded):
+    car = replace(recorded.info.car, eye_height=1.9, field_of_view=math.radians(90.0))
+    renderer = SceneRenderer.for_lesson(replace(recorded.info, car=car))
+    camera = renderer.camera(SIZE, kind="first-person")
+    assert camera.eye_height == 1.9 and camera.field_of_view == pytest.approx(math.pi / 2)
+    default = SceneRenderer.for_lesson(recorded.info).camera(SIZE, kind="first-person")
+    assert default.eye_height == recorded.info.car.eye_height
