@@ -6,6 +6,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import time
+from types import SimpleNamespace
 
 import pytest
 
@@ -120,6 +121,79 @@ def test_a_paced_lesson_draws_in_between_frames_in_the_window(tmp_path):
         assert 0.0 < travelled <= 1.5 * step + 0.05
         checked += 1
     assert checked >= min(10, len(waits) // 2)
+
+
+FRAMES_PER_TICK = 6
+"""60 frames a second between 10 Hz ticks."""
+STRETCH = 30
+"""Ticks of the recorded lesson drawn [-]."""
+
+
+def _steps(poses) -> tuple[list[float], list[float]]:
+    """How far the camera moved from frame to frame [m, plus rad times 10 m], split into the
+    steps onto a tick's own frame and the steps onto in-between frames."""
+    onto_tick, onto_between = [], []
+    for k in range(1, len(poses)):
+        (x0, y0, h0), (x1, y1, h1) = poses[k - 1], poses[k]
+        turn = abs((h1 - h0 + math.pi) % (2 * math.pi) - math.pi)
+        step = math.hypot(x1 - x0, y1 - y0) + 10.0 * turn
+        (onto_tick if k % FRAMES_PER_TICK == 0 else onto_between).append(step)
+    return onto_tick, onto_between
+
+
+def _smooth(poses) -> bool:
+    """No step onto a tick's frame is much larger than the usual step between frames."""
+    onto_tick, onto_between = _steps(poses)
+    usual = sorted(onto_between)[len(onto_between) // 2]
+    return usual > 0.05 and max(onto_tick) <= 1.6 * usual + 0.03
+
+
+@pytest.mark.parametrize("kind", ["chase", "first-person"])
+def test_the_camera_moves_smoothly_across_the_ticks_through_the_in_between_frames(recorded, kind):
+    """The recorded lesson's ticks drawn in a window with five in-between frames after
+    each, as the pacer asks for them: the camera (the car's place on screen, the direction
+    that points up) moves on by about the same step every sixtieth of a second, and does
+    not wait for the next tick to jump there. The stretch is the one of the lesson's
+    largest turn at some speed."""
+    ticks = recorded.ticks
+    moving = [
+        k
+        for k in range(len(ticks) - STRETCH)
+        if min(t.state.speed for t in ticks[k : k + STRETCH]) > 4.0
+    ]
+    assert moving
+
+    def turned(k):
+        a, b = ticks[k].state.heading, ticks[k + STRETCH].state.heading
+        return abs((b - a + math.pi) % (2 * math.pi) - math.pi)
+
+    first = max(moving, key=turned)
+    window = Window((1280, 720))
+    try:
+        viewer = ViewerListener(None, window=window, camera=kind)
+        viewer.lesson_started(recorded.info)
+        camera = viewer.camera
+        drawn, held = [], []
+        for tick in ticks[first : first + STRETCH]:
+            viewer.lesson_tick(tick)
+            drawn.append(_pose(camera))
+            held.append(_pose(camera))
+            for j in range(1, FRAMES_PER_TICK):
+                viewer.lesson_between(j / 60)
+                drawn.append(_pose(camera))
+                held.append(held[-1])  # what frames held until the next tick would show
+        viewer.lesson_ended(SimpleNamespace(reason="stretch drawn"))
+    finally:
+        window.close()
+    assert viewer.frames_between == STRETCH * (FRAMES_PER_TICK - 1)
+    assert _smooth(drawn), _steps(drawn)
+    assert not _smooth(held), "the measure tells a camera that jumps at the ticks"
+
+
+def _pose(camera) -> tuple[float, float, float]:
+    """Where the camera is and where it looks [m, m, rad]."""
+    x, y = camera.eye if camera.kind == "first-person" else camera.centre
+    return x, y, camera.heading
 
 
 def test_the_remote_view_reads_the_pace_of_the_stream_from_its_ticks():
