@@ -1,19 +1,20 @@
-"""Frame time of the pygame view with 300 vehicles in view, per camera (goal: 60 FPS =
-16.7 ms).
+"""Frame time of the pygame view with 300 vehicles around the learner's car, per camera (goal:
+60 FPS = 16.7 ms).
 
 A real lesson is driven for a minute with the autopilot; each recorded tick is then drawn
-with 300 SUMO-sized cars placed on the roads' lanes where the camera sees them (on screen
-for the map and chase cameras; in front of the driver, on screen and within 200 m for the
-first-person camera), spread along the lanes by their length, never on the learner's car
-nor two on one spot. Timed: the drawing core onto an offscreen Surface, and the whole
+with 300 SUMO-sized cars on the roads' lanes: as many where the camera sees them as the
+lanes in view hold (on screen for the map and chase cameras; in front of the driver, on
+screen and within 200 m for the first-person camera), the rest out of view within 400 m of
+the car (the view culls them); spread along the lanes by their length, never on the
+learner's car nor two on one spot. Timed: the drawing core onto an offscreen Surface, and the whole
 `ViewerListener` tick (events, HUD memory, drawing, flip) in a window on SDL's dummy video
 driver (no GPU: a flip is a memory copy). Road tiles (map camera) are rendered when the
 camera first reaches them, so cold frames count in the p95. The recorded ticks are frozen
 out of the garbage collector's way (`gc.freeze`), as the view does with a lesson's start-up
 objects. With --json it prints the camera's `mean_ms`, `p95_ms` and `max_ms` of the whole
 tick (wall time), `cpu_p95_ms` (the CPU time this process spent on a frame: what a frame
-costs without the waits of a machine shared with other work), the load average, and every
-path's figures under `rows`.
+costs without the waits of a machine shared with other work), the load average, the mean
+`vehicles` per tick and `in_view` of them, and every path's figures under `rows`.
 
 With --realtime S it also drives a real-time lesson of S seconds (long mixed, its own
 traffic) in the dummy window with the camera and reports whether its 10 Hz tick kept time
@@ -88,55 +89,70 @@ CLEAR_OF_EGO = 8.0
 CAR_GAP = 5.0
 """... and one to a square of this side (no two on top of each other) [m]."""
 PLACING_ROUNDS = 20
-"""Rounds of drawing places for the cars before giving up on a full count."""
+"""Rounds of drawing places for the cars in view (and then for the rest) before giving up
+on a full count."""
+AROUND = 400.0
+"""The cars that the roads in view cannot hold stand out of view at most this far from the
+learner's car [m]."""
 
 
 def crowded(tick, geometry, lanes, count: int, rng: np.random.Generator, camera):
-    """The tick with `count` cars on the normal lanes the camera (placed for the tick) sees,
-    spread evenly along them (a lane drawn by its length), none on the learner's car or on
-    another car."""
+    """The tick with `count` cars around the learner's car: as many on the normal lanes the
+    camera (placed for the tick) sees as they hold, spread evenly along them (a lane drawn
+    by its length), the rest on the lanes within `AROUND` of the car out of view; none on
+    the learner's car or on another car. Also: how many of them are in view."""
     width, height = DEFAULT_SIZE
     ego = tick.state
-    x0, y0, x1, y1 = camera.world_rect(0.0)
-    near = [lane for lane, (a, b, c, d) in lanes if c > x0 and a < x1 and d > y0 and b < y1]
-    if not near:
-        return replace(tick, snapshot=replace(tick.snapshot, nearby=()))
-    lengths = np.array([geometry.lane(lane).length for lane in near])
     cars: list[NearbyVehicle] = []
     taken: set[tuple[int, int]] = set()
-    for _ in range(PLACING_ROUNDS):
-        picks = rng.choice(len(near), size=4 * count, p=lengths / lengths.sum())
-        along = rng.uniform(0.0, 1.0, 4 * count) * lengths[picks]
-        poses = np.array(
-            [
-                geometry.lane_pose(near[k], a)
-                for k, a in zip(picks.tolist(), along.tolist(), strict=True)
-            ]
-        )
-        for x, y, heading in poses[_seen(camera, poses, ego, width, height)].tolist():
-            cell = (math.floor(x / CAR_GAP), math.floor(y / CAR_GAP))
-            if cell in taken:
-                continue
-            taken.add(cell)
-            signals = 8 * (len(cars) % 5 == 0)
-            cars.append(NearbyVehicle(f"bg{len(cars)}", x, y, heading, 10.0, 4.5, 1.8, signals))
+    in_view = 0
+    around = (ego.x - AROUND, ego.y - AROUND, ego.x + AROUND, ego.y + AROUND)
+    for rect, seen in ((camera.world_rect(0.0), True), (around, False)):
+        x0, y0, x1, y1 = rect
+        near = [lane for lane, (a, b, c, d) in lanes if c > x0 and a < x1 and d > y0 and b < y1]
+        if not near:
+            continue
+        lengths = np.array([geometry.lane(lane).length for lane in near])
+        for _ in range(PLACING_ROUNDS):
             if len(cars) == count:
-                return replace(tick, snapshot=replace(tick.snapshot, nearby=tuple(cars)))
-    return replace(tick, snapshot=replace(tick.snapshot, nearby=tuple(cars)))
+                break
+            picks = rng.choice(len(near), size=4 * count, p=lengths / lengths.sum())
+            along = rng.uniform(0.0, 1.0, 4 * count) * lengths[picks]
+            poses = np.array(
+                [
+                    geometry.lane_pose(near[k], a)
+                    for k, a in zip(picks.tolist(), along.tolist(), strict=True)
+                ]
+            )
+            shown, clear = _seen(camera, poses, ego, width, height)
+            wanted = shown if seen else clear & ~shown
+            wanted &= np.hypot(poses[:, 0] - ego.x, poses[:, 1] - ego.y) <= AROUND
+            for x, y, heading in poses[wanted].tolist():
+                cell = (math.floor(x / CAR_GAP), math.floor(y / CAR_GAP))
+                if cell in taken:
+                    continue
+                taken.add(cell)
+                signals = 8 * (len(cars) % 5 == 0)
+                cars.append(NearbyVehicle(f"bg{len(cars)}", x, y, heading, 10.0, 4.5, 1.8, signals))
+                in_view += seen
+                if len(cars) == count:
+                    break
+    return replace(tick, snapshot=replace(tick.snapshot, nearby=tuple(cars))), in_view
 
 
-def _seen(camera, poses: np.ndarray, ego, width: int, height: int) -> np.ndarray:
-    """Which of the poses (n, 3) the camera shows on screen, clear of the learner's car."""
+def _seen(camera, poses: np.ndarray, ego, width: int, height: int):
+    """Which of the poses (n, 3) the camera shows on screen, and which are clear of the
+    learner's car; the shown ones are all clear."""
     points = poses[:, :2]
     clear = np.hypot(points[:, 0] - ego.x, points[:, 1] - ego.y) >= CLEAR_OF_EGO
     if camera.kind == "first-person":
         right, up, forward = camera.camera_frame(points, np.full(len(points), 0.7))
         ahead = (forward > NEAR) & (forward < FIRST_PERSON_RANGE)
         u, v = camera.project(right, up, np.maximum(forward, NEAR))
-        return clear & ahead & (u >= 0) & (u < width) & (v >= 0) & (v < height)
+        return clear & ahead & (u >= 0) & (u < width) & (v >= 0) & (v < height), clear
     screen = camera.to_screen_array(points)
     inside = (screen[:, 0] >= 0) & (screen[:, 0] < width)
-    return clear & inside & (screen[:, 1] >= 0) & (screen[:, 1] < height)
+    return clear & inside & (screen[:, 1] >= 0) & (screen[:, 1] < height), clear
 
 
 class _TickClock:
@@ -236,11 +252,14 @@ def main() -> int:
     rng = np.random.default_rng(7)
     boxes = lane_boxes(info.geometry)
     placing = renderer.camera(DEFAULT_SIZE, kind=args.camera)
-    ticks = []
+    ticks, seen = [], []
     for tick in recorder.ticks:
         placing.follow_frame(ViewFrame(tick.t, tick.state, tick.snapshot))
-        ticks.append(crowded(tick, info.geometry, boxes, args.vehicles, rng, placing))
-    shown = statistics.mean(len(t.snapshot.nearby) for t in ticks)
+        tick, in_view = crowded(tick, info.geometry, boxes, args.vehicles, rng, placing)
+        ticks.append(tick)
+        seen.append(in_view)
+    around = statistics.mean(len(t.snapshot.nearby) for t in ticks)
+    shown = statistics.mean(seen)
     # 600 recorded ticks of 300 cars are 180 000 objects a real lesson never holds; frozen,
     # the garbage collector leaves them alone (as the view freezes the lesson's start-up)
     gc.collect()
@@ -273,6 +292,11 @@ def main() -> int:
         summary("ViewerListener tick, dummy window + flip", full, full_cpu),
     ]
     gc.unfreeze()
+    # the real-time lesson runs as the command line runs one: without the 600 crowded ticks
+    # above, which its view's first full collection would otherwise have to go through
+    frames = len(ticks)
+    del ticks, recorder.ticks[:]
+    gc.collect()
     paced = None if args.realtime is None else realtime(args.camera, args.realtime)
     bare = None if args.realtime is None else realtime(None, args.realtime)
     if args.json:
@@ -288,7 +312,8 @@ def main() -> int:
                     "load_average": list(os.getloadavg()),
                     "goal_ms": GOAL_MS,
                     "rows": rows,
-                    "vehicles": shown,
+                    "vehicles": around,
+                    "in_view": shown,
                     "tiles": tiles,
                     "size": list(DEFAULT_SIZE),
                     "realtime": paced,
@@ -299,7 +324,8 @@ def main() -> int:
         )
         return 0
     print(
-        f"## View frame time, {args.camera} camera, {shown:.0f} vehicles in view, "
+        f"## View frame time, {args.camera} camera, {around:.0f} vehicles, {shown:.0f} of "
+        f"them in view, "
         f"{DEFAULT_SIZE[0]}x{DEFAULT_SIZE[1]}"
     )
     print()
@@ -307,7 +333,7 @@ def main() -> int:
         f"{platform.processor() or platform.machine()}, {os.cpu_count()} CPUs, Python "
         f"{platform.python_version()}, pygame {pygame.version.ver} (SDL "
         f"{'.'.join(map(str, pygame.get_sdl_version()))}), video driver "
-        f"{os.environ['SDL_VIDEODRIVER']}; {len(ticks)} ticks of '{spec.name}'; renderer "
+        f"{os.environ['SDL_VIDEODRIVER']}; {frames} ticks of '{spec.name}'; renderer "
         f"set-up {setup_ms:.0f} ms; {tiles} road tiles of {TILE_SIZE} px rendered on the way "
         f"(map camera at {DEFAULT_ZOOM:g} px/m)."
     )
