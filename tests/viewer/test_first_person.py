@@ -1,8 +1,9 @@
 """The first-person camera with real pygame on the artificial city: the projection and its
 near-plane clipping, and pixels where the geometry says: the road, its kerb and the grass,
-a stop line, another vehicle as a solid body with its lamps, traffic lights lit by their
-link's state, a stop sign at the roadside, the sky above the horizon, and the rear-view
-mirror."""
+a stop line, another vehicle as a solid body with its lamps (brake lights, indicators,
+hazards), traffic lights lit by their link's state, a stop sign at the roadside, the sky
+above the horizon, the rear-view mirror, the route's path on the road; vehicles and signs
+drawn far to near; the driver's eye height and field of view from the car."""
 
 from __future__ import annotations
 
@@ -120,6 +121,11 @@ def test_another_vehicle_is_a_solid_body_with_its_lamps(renderer, geometry, reco
     assert pixel(surface, camera.to_screen(*lamp_right, 0.7)) == palette.BRAKE_LIGHT
     blinker = (rear[0] - 0.43 * 1.8 * s, rear[1] + 0.43 * 1.8 * c)
     assert pixel(surface, camera.to_screen(*blinker, 0.5)) == palette.INDICATOR_LIGHT
+    hazards = replace(ahead, signals=4)  # both indicators blink together
+    surface, camera = draw(renderer, replace(frame, snapshot=snapshot_of(recorded, [hazards])))
+    other_blinker = (rear[0] + 0.43 * 1.8 * s, rear[1] - 0.43 * 1.8 * c)
+    for side in (blinker, other_blinker):
+        assert pixel(surface, camera.to_screen(*side, 0.5)) == palette.INDICATOR_LIGHT
     calm = replace(ahead, signals=0)
     surface, camera = draw(renderer, replace(frame, snapshot=snapshot_of(recorded, [calm])))
     assert pixel(surface, camera.to_screen(*lamp_left, 0.7)) == palette.TAIL_LIGHT
