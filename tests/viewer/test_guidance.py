@@ -1,6 +1,7 @@
 """Guidance and signs on the artificial city with real pygame: the route drawn ahead, lane
-arrows from the connections, signs from the link states, street names from the network, and
-every light the red-light advice could speak about seen (or pointed at) before it fires."""
+arrows from the connections, signs from the link states and the signals, street names from
+the network, and every light the red-light advice could speak about seen (or pointed at)
+before it fires, in every camera."""
 
 from __future__ import annotations
 
