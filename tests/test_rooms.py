@@ -107,8 +107,8 @@ def test_the_plain_rooms_load_neither_sumo_nor_pygame():
         + "".join(f"import {room}\n" for room in PLAIN_ROOMS)
         + "import citydrive.world.route_path, citydrive.world.junction_events\n"
         + "import citydrive.report.build, citydrive.rules.book\n"
-        + "import citydrive.ann.paper.table, citydrive.ann.surrogate.train\n"
-        + "from citydrive.ann import AnnEngine\n"
+        + "import citydrive.ann.paper.table, citydrive.ann.surrogate.step_train\n"
+        + "from citydrive.ann import NetworkEngine\n"
         + "print(sorted(m for m in sys.modules if m.split('.')[0] in "
         + "('libsumo', 'traci', 'sumo', 'pygame')))"
     )

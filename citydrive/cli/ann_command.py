@@ -5,7 +5,7 @@
   citydrive ann dataset [--json] ...
       the paper data set's ranges beside Table 5, and what Table 5 implies;
   citydrive ann train ... and citydrive ann check ...
-      the ANN engine's network (`citydrive.cli.ann_engine_command`).
+      the ANN engine's networks (`citydrive.cli.ann_engine_command`).
 
 Progress goes to stderr, so `--json` output on stdout stays machine-readable.
 """

@@ -1,16 +1,15 @@
 """Engines by name, as the command line and lesson files name them: the reference and the
-paper's (`physics`, `paper`), the ANN engine (`ann`) and the network engine whose networks
-compute every step (`ann-step`)."""
+paper's (`physics`, `paper`) and the ANN engine (`ann`), whose networks compute every step."""
 
 from __future__ import annotations
 
-from citydrive.ann import AnnEngine, NetworkEngine
+from citydrive.ann import NetworkEngine
 from citydrive.cars.spec import CarSpec
 from citydrive.physics.paper import PaperEngine
 from citydrive.physics.reference import Gearbox, PhysicsEngine
 from citydrive.physics.types import Engine
 
-ENGINE_NAMES = ("physics", "paper", "ann", "ann-step")
+ENGINE_NAMES = ("physics", "paper", "ann")
 """Engines a lesson or the acceleration test can use."""
 
 
@@ -25,7 +24,5 @@ def make_engine(name: str, car: CarSpec, gearbox: Gearbox = "manual") -> Engine:
     if name == "paper":
         return PaperEngine(car)
     if name == "ann":
-        return AnnEngine(car, gearbox=gearbox)
-    if name == "ann-step":
         return NetworkEngine(car, gearbox=gearbox)
     raise ValueError(f"engine: expected one of {', '.join(ENGINE_NAMES)}, got {name!r}")

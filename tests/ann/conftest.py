@@ -1,4 +1,4 @@
-"""Small training problems shared by the trainer tests."""
+"""Small training problems shared by the trainer tests, and a tiny trained network engine."""
 
 from __future__ import annotations
 
@@ -7,6 +7,22 @@ import pytest
 
 from citydrive.ann.nn.network import FeedForwardNetwork, nguyen_widrow
 from citydrive.ann.nn.training import TrainingData
+from citydrive.ann.surrogate.step_train import StepSettings, train_step_model
+from citydrive.cars import load_cars
+
+TINY = StepSettings(
+    fleet_size=6,
+    steps=120,
+    samples=300,
+    hidden=3,
+    locked_samples=300,
+    locked_hidden=3,
+    slipping_samples=300,
+    slipping_hidden=3,
+    epochs=2,
+    scg_epochs=2,
+)
+"""Settings of a network engine trained in seconds."""
 
 
 def smooth_problem(samples: int = 60, seed: int = 3) -> TrainingData:
@@ -51,3 +67,9 @@ def overfitting_case():
     train = TrainingData(x_train, f(x_train))
     validation = TrainingData(x_val, 0.5 + 0.5 * (f(x_val) - 0.5) - 0.2)
     return network, train, validation
+
+
+@pytest.fixture(scope="session")
+def tiny_model():
+    """The network engine's nets trained with `TINY` on the shipped cars."""
+    return train_step_model(load_cars(), TINY)

@@ -1,6 +1,6 @@
-"""The formulation of a network that computes the whole step (`surrogate.step`): its
-closed-form rules agree with the reference, and its outputs and discrete rules give back
-the reference's step."""
+"""The formulation of the ANN engine's step (`surrogate.step`): its closed-form rules agree
+with the reference, and its outputs and discrete rules give back the reference's step; its
+training data (`step_data`)."""
 
 from __future__ import annotations
 
@@ -21,7 +21,13 @@ from citydrive.ann.surrogate.step import (
     targets,
     torque_slope,
 )
-from citydrive.ann.surrogate.step_data import record_fleet
+from citydrive.ann.surrogate.step_data import (
+    REGIMES,
+    balanced_sample,
+    car_variant,
+    plausible,
+    record_fleet,
+)
 from citydrive.ann.surrogate.tables import FleetTables, OneCarTables
 from citydrive.cars import load_car, load_cars
 from citydrive.physics import PhysicsEngine, VehicleBatch
@@ -117,3 +123,20 @@ def test_recorded_steps_hold_every_step_and_are_finite():
     assert data.inputs.shape == (len(data), len(FEATURE_NAMES))
     assert np.all(np.isfinite(data.inputs)) and np.all(np.isfinite(data.targets))
     assert data.censored.any() and not data.censored.all()
+
+
+def test_variants_are_plausible_and_seeded():
+    first = [car_variant(car, np.random.default_rng(7)) for car in CARS]
+    second = [car_variant(car, np.random.default_rng(7)) for car in CARS]
+    assert first == second
+    assert all(plausible(v) for v in first)
+    assert any(v.mass != c.mass for v, c in zip(first, CARS, strict=True))
+
+
+def test_the_balanced_sample_takes_every_kind_of_step_without_repeats():
+    data = record_fleet(CARS, automatic=False, steps=200, rng=np.random.default_rng(3))
+    chosen = balanced_sample(data.regime, 300, np.random.default_rng(0))
+    assert len(set(chosen.tolist())) == len(chosen) <= len(data)
+    assert abs(len(chosen) - 300) <= len(REGIMES)
+    present = set(np.unique(data.regime).tolist())
+    assert set(np.unique(data.regime[chosen]).tolist()) == present

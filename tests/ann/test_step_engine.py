@@ -1,46 +1,63 @@
-"""The network engine (`step_engine.NetworkEngine`), its weight file and its training."""
+"""The ANN engine ("ann", `step_engine.NetworkEngine`): one car against a batch, rollouts
+against the reference, properties that must hold for any state and controls, and its
+training."""
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import json
+import math
 import warnings
 
 import numpy as np
 import pytest
+from conftest import TINY
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from citydrive.ann.surrogate.model import CarRangeWarning, SurrogateFileError
+from citydrive.ann.surrogate.step_check import compare_acceleration
 from citydrive.ann.surrogate.step_engine import NetworkEngine
-from citydrive.ann.surrogate.step_model import (
-    NET_NAMES,
-    check_step_fingerprints,
-    load_step_model,
-    shipped_step_model,
-)
-from citydrive.ann.surrogate.step_train import StepSettings, train_step_model
+from citydrive.ann.surrogate.step_model import NET_NAMES, CarRangeWarning
+from citydrive.ann.surrogate.step_train import train_step_model
 from citydrive.cars import load_car, load_cars
-from citydrive.cli import ann_command
+from citydrive.cli.main import main
+from citydrive.lesson.engines import make_engine
 from citydrive.physics.acceleration import acceleration_run
-from citydrive.physics.types import Controls, ControlsBatch, VehicleBatch
+from citydrive.physics.types import Controls, ControlsBatch, VehicleBatch, VehicleState
 
-TINY = StepSettings(
-    fleet_size=6,
-    steps=120,
-    samples=300,
-    hidden=3,
-    locked_samples=300,
-    locked_hidden=3,
-    slipping_samples=300,
-    slipping_hidden=3,
-    epochs=2,
-    scg_epochs=2,
-)
+CARS = load_cars()
+ACCELERATION_TOLERANCE_PCT = 3.0
+"""Every 0-50/0-100/0-130 time within this of PhysicsEngine's (the ablation is further off
+than 5 %; `citydrive ann check` holds the engine to its goal)."""
+DT = 0.1
 
 
-@pytest.fixture(scope="module")
-def tiny_model():
-    return train_step_model(load_cars(), TINY)
+def test_make_engine_builds_the_ann_engine():
+    engine = make_engine("ann", load_car("civic"), gearbox="automatic")
+    assert isinstance(engine, NetworkEngine)
+    assert engine.name == "ann" and engine.car.name == "civic" and engine.cars == (engine.car,)
+    assert engine.gearbox == "automatic"
+
+
+def test_the_retired_engine_name_is_refused():
+    with pytest.raises(ValueError, match="expected one of physics, paper, ann, got 'ann-step'"):
+        make_engine("ann-step", load_car("civic"))
+
+
+@pytest.mark.parametrize("gearbox", ["manual", "automatic"])
+@pytest.mark.parametrize("car", CARS, ids=lambda c: c.name)
+def test_acceleration_times_stay_near_the_reference(car, gearbox):
+    comparison = compare_acceleration(car, NetworkEngine(car, gearbox), gearbox)
+    assert comparison.worst <= ACCELERATION_TOLERANCE_PCT, comparison
+
+
+def test_accel_command_runs_the_ann_engine(capsys):
+    assert main(["accel", "--car", "civic", "--engine", "ann", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["engine"] == "ann" and out["car"] == "civic"
+    times = acceleration_run(NetworkEngine(load_car("civic"))).times
+    for key, value in out["times_s"].items():
+        assert value == pytest.approx(times[int(key)], abs=0.005)
 
 
 def _drive(engine, steps=120):
@@ -165,66 +182,89 @@ def test_shipped_cars_are_inside_the_range():
         NetworkEngine(load_cars())
 
 
-def test_the_weight_file_round_trips(tmp_path, tiny_model):
-    path = tmp_path / "step.npz"
-    tiny_model.save(path)
-    again = load_step_model(path)
-    assert tuple(again.nets) == NET_NAMES
-    for name in NET_NAMES:
-        np.testing.assert_array_equal(again.nets[name].weights, tiny_model.nets[name].weights)
-        assert again.nets[name].output_mean == tiny_model.nets[name].output_mean
-    assert again.info["settings"]["seed"] == TINY.seed
-
-
-def test_a_damaged_weight_file_is_an_error(tmp_path):
-    path = tmp_path / "step.npz"
-    path.write_bytes(b"not a weight file")
-    with pytest.raises(SurrogateFileError, match="not a readable"):
-        load_step_model(path)
-
-
 def test_training_is_reproducible_from_its_seed(tiny_model):
-    again = train_step_model(load_cars(), TINY)
+    again = train_step_model(CARS, TINY)
     for name in NET_NAMES:
         np.testing.assert_array_equal(again.nets[name].weights, tiny_model.nets[name].weights)
     record = tiny_model.info["nets"]["locked_acceleration"]
     assert {"lm_rms", "scg_rms", "linear_rms"} <= set(record)
+    other = train_step_model(CARS, dataclasses.replace(TINY, seed=TINY.seed + 1))
+    assert not np.array_equal(other.nets["open_engine"].weights, again.nets["open_engine"].weights)
 
 
-def test_the_shipped_nets_beat_their_linear_start():
-    for name, record in shipped_step_model().info["nets"].items():
-        assert record["lm_rms"] < record["linear_rms"], name
+def test_a_step_of_several_ticks_is_those_ticks():
+    engine = NetworkEngine(load_car("focus"))
+    state = engine.step(engine.initial_state(), Controls(clutch=1.0, gear_request=1), DT)
+    go = Controls(throttle=0.5)
+    twice = engine.step(engine.step(state, go, DT), go, DT)
+    assert engine.step(state, go, 2 * DT) == twice
+    with pytest.raises(ValueError, match=r"0\.1 s"):
+        engine.step(state, go, 0.05)
 
 
-def _run(argv):
-    parser = argparse.ArgumentParser(prog="citydrive")
-    commands = parser.add_subparsers(dest="command", required=True)
-    ann_command.register(commands)
-    args = parser.parse_args(argv)
-    return args.run(args)
+ENGINES = [NetworkEngine(car, gearbox=box) for car in CARS for box in ("manual", "automatic")]
+states = st.builds(
+    VehicleState,
+    heading=st.floats(-math.pi, math.pi),
+    speed=st.floats(-10.0, 55.0),
+    lateral_speed=st.floats(-1.0, 1.0),
+    yaw_rate=st.floats(-0.5, 0.5),
+    acceleration=st.floats(-10.0, 5.0),
+    engine_speed=st.floats(0.0, 800.0),
+    gear=st.integers(-1, 5),
+    shift_remaining=st.sampled_from([0.0, 0.05, 0.2]),
+    engine_running=st.booleans(),
+)
+controls = st.builds(
+    Controls,
+    steer=st.floats(-1.0, 1.0),
+    throttle=st.floats(0.0, 1.0),
+    brake=st.floats(0.0, 1.0),
+    clutch=st.floats(0.0, 1.0),
+    gear_request=st.one_of(st.none(), st.integers(-1, 5)),
+)
 
 
-def test_the_command_trains_the_network_engine_from_its_seed(tmp_path, capsys):
-    out = tmp_path / "step.npz"
-    tiny = ["--fleet", "6", "--steps", "120", "--samples", "300", "--epochs", "2"]
-    argv = ["ann", "train", "--engine", "ann-step", "--seed", "4", "--out", str(out), *tiny]
-    assert _run([*argv, "--leave-out", "megane"]) == 0
-    model = load_step_model(out)
-    assert "megane" not in model.info["cars"] and model.info["settings"]["seed"] == 4
-    assert "slipping_engine" in capsys.readouterr().err
+@settings(max_examples=300, deadline=None)
+@given(st.sampled_from(ENGINES), states, controls)
+def test_never_nan(engine, state, control):
+    new = engine.step(state, control, DT)
+    for value in (new.x, new.y, new.heading, new.speed, new.lateral_speed, new.yaw_rate):
+        assert math.isfinite(value)
+    assert math.isfinite(new.engine_speed) and new.engine_speed >= 0.0
 
 
-def test_the_command_checks_the_network_engine_with_its_ablation(capsys):
-    argv = ["ann", "check", "--engine", "ann-step", "--car", "civic", "--gearbox", "manual"]
-    _run([*argv, "--json"])
-    report = json.loads(capsys.readouterr().out)
-    assert {"acceleration_worst_pct", "ablation_acceleration_worst_pct"} <= set(report)
-    assert "replay_worst_speed_rms_m_s" in report
-    ablated = report["ablation_acceleration_worst_pct"]
-    assert ablated == "inf" or ablated > 5.0
-    (row,) = report["acceleration"]
-    assert row["car"] == "civic" and row["worst_pct"] < 5.0
+@settings(max_examples=300, deadline=None)
+@given(st.sampled_from(ENGINES), states, controls)
+def test_brakes_never_reverse_the_car(engine, state, control):
+    forward = VehicleState(
+        **{**state.__dict__, "speed": abs(state.speed), "gear": max(state.gear, 0)}
+    )
+    braking = Controls(
+        **{**control.__dict__, "brake": max(control.brake, 0.2), "gear_request": None}
+    )
+    assert engine.step(forward, braking, DT).speed >= 0.0
 
 
-def test_the_shipped_weights_match_this_physics_and_these_cars():
-    assert check_step_fingerprints(shipped_step_model(), "step.npz") == []
+@settings(max_examples=300, deadline=None)
+@given(st.sampled_from(ENGINES), states, controls)
+def test_brakes_hold_a_standing_car_outside_a_shift(engine, state, control):
+    """Checked where no gear change ends within the step (`shift_remaining` 0 or longer
+    than the step)."""
+    standing = VehicleState(
+        **{**state.__dict__, "speed": 0.0, "lateral_speed": 0.0, "yaw_rate": 0.0}
+    )
+    shift = 0.0 if state.shift_remaining < DT else state.shift_remaining
+    standing = dataclasses.replace(standing, shift_remaining=shift)
+    held = Controls(**{**control.__dict__, "brake": 1.0, "throttle": 0.0, "gear_request": None})
+    assert engine.step(standing, held, DT).speed == 0.0
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.sampled_from(ENGINES), states, controls)
+def test_no_backward_creep_unless_in_reverse(engine, state, control):
+    forward = VehicleState(
+        **{**state.__dict__, "speed": abs(state.speed), "gear": max(state.gear, 0)}
+    )
+    control = Controls(**{**control.__dict__, "gear_request": None})
+    assert engine.step(forward, control, DT).speed >= 0.0

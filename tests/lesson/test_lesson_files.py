@@ -43,6 +43,7 @@ BAD = [
         "existing SUMO network",
     ),
     ("bad engine", lambda d: d.update(engine="steam"), "engine", "one of physics, paper"),
+    ("retired engine", lambda d: d.update(engine="ann-step"), "engine", "paper, ann, got"),
     (
         "bad traffic",
         lambda d: d.update(traffic={"vehicles_per_hour": -5, "seed": 1}),

@@ -1,4 +1,4 @@
-"""`RandomDrivers`: many randomised drivers at once, for the surrogate's training data.
+"""`RandomDrivers`: many randomised drivers at once, for the network engine's training data.
 
 Each driver follows a target speed the way the lesson autopilot's pedal work does (gentle
 or hard acceleration, planned braking, the clutch let out over a moment after moving off and

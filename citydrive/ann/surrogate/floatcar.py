@@ -1,4 +1,5 @@
-"""`FloatCar`: the closed-form parts the ANN engines share, for one car in plain Python floats.
+"""`FloatCar`: the closed-form parts of the network engine's float step (`step_onecar`), for
+one car in plain Python floats.
 
 The engine torque (`powertrain.engine_torque`), the driven axle's load
 (`longitudinal.driven_axle_load`), the steady turn and the move (`kinematics.turn`,
@@ -31,11 +32,6 @@ from citydrive.physics.params import (
 def clip(value: float, low: float, high: float) -> float:
     """`value` limited to [low, high]."""
     return low if value < low else high if value > high else value
-
-
-def sign_of(value: float) -> float:
-    """-1, 0 or +1."""
-    return (value > 0) - (value < 0)
 
 
 class FloatCar:

@@ -1,4 +1,4 @@
-"""Closed-form planar motion for the surrogate: a steady-state single-track model.
+"""Closed-form planar motion for the network engine: a steady-state single-track model.
 
 The reference engine integrates a dynamic single-track model (lateral speed and yaw rate as
 states, saturating tyres) in substeps. Here, once per step, the car takes the steady-state

@@ -7,11 +7,11 @@ engine speed change (the open and slipping phases' two nets are evaluated as one
 hidden layers side by side). Then discrete rules again: a locked clutch that would have to
 pass more than its capacity for the network's acceleration slips instead (the slipping net
 is evaluated), standstill hold, clutch lock, stall. The planar motion (yaw rate, side slip,
-the speed the turn takes) is closed-form (`kinematics`, as `AnnEngine`'s): a steady-state
-single-track model with no driveline in it, which `AnnEngine` replays the reference with.
+the speed the turn takes) is closed-form (`kinematics`): a steady-state single-track model
+with no driveline in it.
 
 With `ablate=True` every network's output is replaced by its training mean (the ablation
-of `citydrive ann check --engine ann-step`).
+of `citydrive ann check`).
 """
 
 from __future__ import annotations
@@ -22,7 +22,6 @@ from collections.abc import Sequence
 import numpy as np
 
 from citydrive.ann.surrogate.kinematics import move, turn, understeer_gradient
-from citydrive.ann.surrogate.model import CarRangeWarning
 from citydrive.ann.surrogate.step import (
     CONSTANT_NAMES,
     LOCKED,
@@ -35,7 +34,12 @@ from citydrive.ann.surrogate.step import (
     step_end,
     step_start,
 )
-from citydrive.ann.surrogate.step_model import PhaseNet, StepModel, shipped_step_model
+from citydrive.ann.surrogate.step_model import (
+    CarRangeWarning,
+    PhaseNet,
+    StepModel,
+    shipped_step_model,
+)
 from citydrive.ann.surrogate.step_onecar import StepOneCar
 from citydrive.ann.surrogate.tables import FleetTables, OneCarTables
 from citydrive.cars.spec import CarSpec
@@ -134,7 +138,7 @@ class NetworkEngine:
         CarRangeWarning: a car's constant lies outside the cars the networks were trained on.
     """
 
-    name = "ann-step"
+    name = "ann"
 
     def __init__(
         self,

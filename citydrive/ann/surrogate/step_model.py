@@ -1,14 +1,24 @@
 """`StepModel`: the networks of the network engine (`step_engine`), one per phase of the step
 and output, with their input ranges, their outputs' training means (for the ablation), the
-car descriptors' training ranges, and the behavioural fingerprint (see `model`); its weight
-file (`.npz`, no pickles).
+car descriptors' training ranges, and the fingerprints of what they were trained from; its
+weight file (`.npz`, no pickles).
+
+The fingerprints are taken from behaviour, not from source bytes: what the reference engine
+does from fixed probe states (`PROBES`) with each car trained on, with the networks' layout;
+and the values of the cars trained on. A refactor of the physics that keeps its behaviour, a
+comment, or a new car keeps the weights valid; changed behaviour or an edited training car
+gives a warning naming `citydrive ann train`. An unreadable, incomplete or wrong-shaped file
+is an error.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import hashlib
 import json
 import warnings
 import zipfile
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
@@ -16,15 +26,36 @@ from pathlib import Path
 import numpy as np
 
 from citydrive.ann.nn.network import FeedForwardNetwork
-from citydrive.ann.surrogate.model import (
-    RETRAIN_HINT,
-    SurrogateFileError,
-    SurrogateFingerprintWarning,
-    behaviour_fingerprint,
-    cars_fingerprint,
-)
 from citydrive.ann.surrogate.step import CONSTANT_NAMES, FEATURE_NAMES, PHASES
+from citydrive.cars.loader import car_names as car_list
+from citydrive.cars.loader import load_car
+from citydrive.cars.spec import NOT_PHYSICS, CarSpec
+from citydrive.physics.reference import PhysicsEngine
+from citydrive.physics.types import Controls, VehicleState
 
+PROBES = (
+    # speed [m/s], gear, engine speed [rad/s], throttle, brake, clutch, steer, running
+    (0.0, 1, 80.0, 0.0, 0.0, 1.0, 0.0, True),
+    (0.0, 1, 150.0, 0.4, 0.0, 0.5, 0.0, True),
+    (3.0, 1, 200.0, 1.0, 0.0, 0.0, 0.0, True),
+    (8.0, 2, 300.0, 0.6, 0.0, 0.0, 0.2, True),
+    (14.0, 3, 350.0, 1.0, 0.0, 0.0, 0.0, True),
+    (14.0, 3, 350.0, 0.0, 0.5, 0.0, 0.0, True),
+    (14.0, 3, 350.0, 0.0, 0.0, 1.0, -0.3, True),
+    (22.0, 4, 450.0, 0.3, 0.0, 0.0, 0.05, True),
+    (30.0, 5, 500.0, 1.0, 0.0, 0.0, 0.0, True),
+    (30.0, 5, 500.0, 0.0, 1.0, 0.0, 0.0, True),
+    (5.0, 0, 80.0, 0.0, 0.0, 0.0, 0.0, True),
+    (2.0, 2, 60.0, 0.2, 0.0, 0.0, 0.0, True),
+    (10.0, 3, 0.0, 0.0, 0.0, 0.0, 0.0, False),
+    (1.0, -1, 120.0, 0.3, 0.0, 0.0, 0.4, True),
+)
+"""States and controls the reference engine is stepped from for the fingerprint (one 0.1 s
+step each): standing, moving off, every gear, braking, coasting, turning, stalled, reverse."""
+PROBE_STEP = 0.1
+"""[s]"""
+PROBE_DIGITS = 9
+"""Significant digits of the probed results that count."""
 NET_NAMES: tuple[str, ...] = (
     "locked_acceleration",
     "open_acceleration",
@@ -38,6 +69,62 @@ STEP_WEIGHTS = Path(__file__).resolve().parent / "weights" / "step.npz"
 """The network engine's weight file that ships with citydrive."""
 FORMAT_VERSION = 2
 """Version of the weight file layout."""
+RETRAIN_HINT = "retrain with `citydrive ann train`"
+
+
+class SurrogateFileError(ValueError):
+    """A weight file of the network engine is missing, unreadable, or does not fit its nets."""
+
+
+class SurrogateFingerprintWarning(UserWarning):
+    """The weight file was trained from other physics or car files than these."""
+
+
+class CarRangeWarning(UserWarning):
+    """A car lies outside the cars the network engine was trained on."""
+
+
+def _digest(chunks) -> str:
+    sha = hashlib.sha256()
+    for name, data in chunks:
+        sha.update(name.encode() + b"\0" + hashlib.sha256(data).digest())
+    return sha.hexdigest()
+
+
+def _trained(car_names: Sequence[str] | None) -> list[CarSpec]:
+    names = car_names if car_names is not None else car_list()
+    return [load_car(name) for name in sorted(names)]
+
+
+def _rounded(value: float) -> str:
+    return f"{value:.{PROBE_DIGITS}g}"
+
+
+def behaviour_fingerprint(layout: dict, car_names: Sequence[str] | None = None) -> str:
+    """sha256 over what the reference engine does: the state one `PROBE_STEP` after each of
+    `PROBES`, for each car of `car_names` (default: the shipped cars), to `PROBE_DIGITS`
+    significant digits; with the networks' `layout` (JSON-able: inputs, phases, sizes)."""
+    chunks = []
+    for car in _trained(car_names):
+        engine = PhysicsEngine(car)
+        for speed, gear, omega, throttle, brake, clutch, steer, running in PROBES:
+            state = VehicleState(speed=speed, gear=gear, engine_speed=omega, engine_running=running)
+            controls = Controls(throttle=throttle, brake=brake, clutch=clutch, steer=steer)
+            after = engine.step(state, controls, PROBE_STEP)
+            values = dataclasses.astuple(after)
+            chunks.append((car.name, " ".join(_rounded(float(v)) for v in values).encode()))
+    chunks.append(("layout", json.dumps(layout, sort_keys=True).encode()))
+    return _digest(chunks)
+
+
+def cars_fingerprint(car_names: Sequence[str] | None = None) -> str:
+    """sha256 over the values that move the car (not the file bytes: comments, sources and
+    the driver's view do not count) of the cars of `car_names` (default: the shipped cars)."""
+    chunks = []
+    for car in _trained(car_names):
+        values = {k: v for k, v in dataclasses.asdict(car).items() if k not in NOT_PHYSICS}
+        chunks.append((car.name, json.dumps(values, sort_keys=True, default=str).encode()))
+    return _digest(chunks)
 
 
 @dataclass(frozen=True)

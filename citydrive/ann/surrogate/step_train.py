@@ -20,11 +20,16 @@ from citydrive.ann.nn.lm import LevenbergMarquardtSettings, train_levenberg_marq
 from citydrive.ann.nn.network import FeedForwardNetwork, nguyen_widrow
 from citydrive.ann.nn.scg import ScaledConjugateGradientSettings, train_scaled_conjugate_gradient
 from citydrive.ann.nn.training import ProgressCallback, TrainingData
-from citydrive.ann.surrogate.data import balanced_sample, fleet
-from citydrive.ann.surrogate.model import behaviour_fingerprint, cars_fingerprint
 from citydrive.ann.surrogate.step import CONSTANT_NAMES, FEATURE_NAMES, PHASES
-from citydrive.ann.surrogate.step_data import Steps, record_fleet
-from citydrive.ann.surrogate.step_model import NET_NAMES, PhaseNet, StepModel, layout
+from citydrive.ann.surrogate.step_data import Steps, balanced_sample, fleet, record_fleet
+from citydrive.ann.surrogate.step_model import (
+    NET_NAMES,
+    PhaseNet,
+    StepModel,
+    behaviour_fingerprint,
+    cars_fingerprint,
+    layout,
+)
 from citydrive.ann.surrogate.tables import FleetTables
 from citydrive.cars.spec import CarSpec
 

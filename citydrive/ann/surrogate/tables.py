@@ -1,4 +1,4 @@
-"""Per-car and per-gear constants of the ANN engine's step, looked up once per car rather
+"""Per-car and per-gear constants of the network engine's step, looked up once per car rather
 than computed every step: for one car (floats by gear) and for a batch (arrays, one row per
 car)."""
 

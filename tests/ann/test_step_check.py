@@ -1,4 +1,5 @@
-"""Replaying recorded controls through both engines (the lesson-log check)."""
+"""Recorded controls replayed through the reference and the ANN engine (the lesson-log
+check of `step_check`)."""
 
 from __future__ import annotations
 
@@ -6,7 +7,8 @@ import math
 
 import pytest
 
-from citydrive.ann.surrogate.check import compare_replay, controls_from_ticks
+from citydrive.ann.surrogate.step_check import compare_replay, controls_from_ticks
+from citydrive.ann.surrogate.step_engine import NetworkEngine
 from citydrive.cars import load_car
 from citydrive.physics import Controls, PhysicsEngine
 
@@ -51,20 +53,21 @@ def _drive(car, steer: float) -> list[dict]:
     return ticks
 
 
-@pytest.mark.parametrize("name", ["civic", "megane"])
-def test_a_scripted_straight_drive_replays_closely(name):
-    car = load_car(name)
-    result = compare_replay(car, _drive(car, 0.0))
-    assert result.ticks == 231 and result.distance > 100.0
-    assert result.speed_rms < 0.05 and result.speed_max < 0.1
-    assert result.final_position_drift < 1.0
-    assert result.gear_mismatch_ticks == 0 and result.stall_mismatch_ticks == 0
-
-
-def test_a_weave_loses_a_little_more_speed_than_the_reference():
-    """The steady-state turn misses the reference's lateral transients: through a weave at
-    about 4 m/s^2 the ANN engine ends up to about 0.25 m/s slower."""
+def test_the_reference_replays_itself_exactly_and_its_yardstick_barely_differs():
     car = load_car("civic")
-    result = compare_replay(car, _drive(car, 0.15))
-    assert result.speed_rms < 0.2 and result.speed_max < 0.3
+    result = compare_replay(car, _drive(car, 0.15), PhysicsEngine(car))
+    assert result.ticks == 231 and result.distance > 100.0
+    assert result.speed_rms == 0.0 and result.horizon_speed_rms == 0.0
+    assert result.max_position_drift == 0.0 and result.final_heading_difference == 0.0
+    assert 0.0 < result.yardstick_speed_rms < 0.1
+
+
+@pytest.mark.parametrize("steer", [0.0, 0.15], ids=["straight", "weave"])
+def test_the_ann_engine_replays_a_scripted_drive_closely(steer):
+    car = load_car("civic")
+    result = compare_replay(car, _drive(car, steer), NetworkEngine(car))
+    assert result.ticks == 231 and result.distance > 100.0
+    assert result.speed_rms < 0.3 and result.speed_max < 0.5
+    assert result.horizon_speed_rms <= result.speed_rms + 1e-12
     assert result.final_position_drift < 5.0 and abs(result.final_heading_difference) < 0.05
+    assert result.gear_mismatch_ticks == 0 and result.stall_mismatch_ticks == 0
