@@ -1,4 +1,4 @@
-"""The network engine's accuracy figures against the reference engine.
+"""The ANN engine's accuracy figures against the reference engine.
 
     python tools/check_network_engine.py [--weights FILE] [--lesson long-mixed]
         [--logs DIR] [--loo DIR] [--json]
@@ -14,18 +14,28 @@ times from `--loo DIR` (weight files `loo-<car>.npz`, made by `tools/train_step_
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import tempfile
 import warnings
 from pathlib import Path
 
-from check_surrogate import BOXES, record_lesson
-
-from citydrive.ann.surrogate.report import acceleration_table, replay_table
-from citydrive.ann.surrogate.step_check import acceleration_rows, network_engine_report
+from citydrive.ann.surrogate.report import acceleration_table, network_engine_report, replay_table
+from citydrive.ann.surrogate.step_check import BOXES, acceleration_rows
 from citydrive.ann.surrogate.step_model import STEP_WEIGHTS, load_step_model
 from citydrive.cars import load_cars
 from citydrive.cli.ann_engine_command import read_drive
+from citydrive.lesson.catalogue import find_lesson
+from citydrive.lesson.loop import run_lesson
+
+
+def record_lesson(name: str, car: str, gearbox: str, folder: Path) -> Path:
+    """Drive lesson `name` headless with the physics engine, `car` and `gearbox`; returns its
+    log's folder."""
+    spec = dataclasses.replace(find_lesson(name), engine="physics", car=car, gearbox=gearbox)
+    out = folder / f"{name}-{spec.car}-{spec.gearbox}"
+    run_lesson(spec, out)
+    return out
 
 
 def leave_one_out(folder: Path) -> list[dict]:
@@ -69,7 +79,7 @@ def main() -> None:
     if args.json:
         print(json.dumps(report, indent=2))
         return
-    print("### Acceleration test, network engine against PhysicsEngine\n")
+    print("### Acceleration test, the ANN engine against PhysicsEngine\n")
     print(acceleration_table(accel))
     print(f"\nworst: {report['acceleration_worst_pct']:.2f} %\n")
     print("### The same with every network's output replaced by its training mean\n")

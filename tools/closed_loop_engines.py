@@ -1,7 +1,7 @@
 """The careful autopilot drives every shipped lesson with two engines: faults, and the
 distance driven after `--seconds` of lesson.
 
-    python tools/closed_loop_engines.py [--engine ann-step] [--seconds 600] [--json]
+    python tools/closed_loop_engines.py [--engine ann] [--seconds 600] [--json]
 
 Each lesson runs as shipped (its car, gearbox and seeds) with `PhysicsEngine` and with
 `--engine`, for at most `--seconds` (a lesson that ends earlier is compared at its end).
@@ -36,7 +36,7 @@ def drive(name: str, engine: str, seconds: float, folder: Path) -> dict:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--engine", default="ann-step")
+    parser.add_argument("--engine", default="ann")
     parser.add_argument("--seconds", type=float, default=600.0)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
