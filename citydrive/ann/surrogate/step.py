@@ -89,10 +89,11 @@ efficiency loss, as when the wheels drive the engine): traction force TF at the 
 torque (0 unless the clutch transmits, times the drive share of the step), air resistance
 AR, rolling resistance RR and brake force (the last two against the motion, forwards at
 rest), and the traction the clutch carries at its capacity
-in the direction of the slip (0 at no slip). How much of a speed change the torque curve and
+in the direction of the slip (at no slip, in the direction of the engine's torque: where a
+lock breaks, the clutch slips that way). How much of a speed change the torque curve and
 the air resistance feed back within the step, per unit speed change over a step, locked
 (`torque_feedback`, `air_feedback`) [-]. The engine's own torque and the clutch's capacity
-in the direction of the slip as engine speed change over a step, per the engine's inertia
+in that direction as engine speed change over a step, per the engine's inertia
 [rad/s]."""
 CONSTANT_NAMES: tuple[str, ...] = (
     "mass",
@@ -111,6 +112,8 @@ to the wheels per mass, J_e (x_g x_d / R_w)^2 eta / M [-]; the driveline efficie
 automatic gearbox: 0 or 1."""
 FEATURE_NAMES: tuple[str, ...] = VARYING_NAMES + CONSTANT_NAMES
 """The network's inputs, in order."""
+FRACTION = VARYING_NAMES.index("drive_fraction")
+"""Where the drive share of the step is among the inputs."""
 
 SLIP_INPUT_LIMIT = 400.0
 """The slip input is held within +- this: beyond it (a wrong gear at speed) the clutch
@@ -193,6 +196,10 @@ class StepStart:
     """Engine torque at the start [N m]."""
     capacity: object
     """Torque the clutch (and the driven tyres' grip) can carry [N m]."""
+    braked_still: object
+    """True where the car stands and its brakes and rolling resistance hold it against all
+    the traction the clutch can pass (an automatic's only once its clutch is closed: until
+    then its capacity grows as the engine speeds up)."""
     inputs: tuple
     """The network's varying inputs in `VARYING_NAMES` order."""
 
@@ -293,7 +300,9 @@ def step_start(p: CarParams, lookup, s, u, request, automatic: bool, xp) -> Step
     locked = g.locked_per_g
     free = 1.0 / (p.effective_mass * GRAVITY)
     traction = xp.where(transmitting, torque * g.rho * p.driveline_efficiency * fraction, 0.0)
-    clutch = xp.sign(slip) * capacity
+    # at no slip, the way the engine's torque would make it slip if the lock breaks
+    direction = xp.where(slip != 0.0, xp.sign(slip), xp.where(torque >= 0.0, 1.0, -1.0))
+    clutch = direction * capacity
     engine = STEP / ENGINE_INERTIA
     inputs = (
         speed,
@@ -333,6 +342,9 @@ def step_start(p: CarParams, lookup, s, u, request, automatic: bool, xp) -> Step
         drive=transmitting | ((fraction > 0.0) & automatic),
         torque=torque,
         capacity=capacity,
+        braked_still=(speed == 0.0)
+        & (brake + rolling >= capacity * g.rho * p.driveline_efficiency)
+        & ((engagement >= 1.0) if automatic else True),
         inputs=inputs,
     )
 
@@ -347,7 +359,8 @@ LOCKED, OPEN, SLIPPING = range(3)
 
 def phase_of(start: StepStart, xp):
     """Index into `PHASES` of each step, from the state at its start."""
-    locked = start.transmitting & (xp.absolute(start.slip) <= LOCK_SLIP) & (start.inputs[5] == 1.0)
+    full_step = start.inputs[FRACTION] == 1.0
+    locked = start.transmitting & (xp.absolute(start.slip) <= LOCK_SLIP) & full_step
     return xp.where(locked, LOCKED, xp.where(start.drive, SLIPPING, OPEN))
 
 
@@ -365,7 +378,8 @@ def step_end(p: CarParams, start: StepStart, phase, acceleration_per_g, engine_c
 
     Holding at standstill: a car moving along (or standing in) its drive direction never
     ends the step moving against it, nor one moving against it with it; without drive (the
-    open phase) it never gains speed. The clutch's lock:
+    open phase) it never gains speed; a standing car its brakes hold against all the clutch
+    can pass (`StepStart.braked_still`) stays. The clutch's lock:
     a locked phase's engine turns with the driveline, and so does one whose slip the network
     brings within `LOCK_SLIP` of zero while the clutch may transmit, or through zero where
     the clutch can pass torque all step and hold the lock (`clutch_holds`; one that cannot
@@ -381,12 +395,13 @@ def step_end(p: CarParams, start: StepStart, phase, acceleration_per_g, engine_c
     along = xp.where(speed >= 0.0, xp.maximum(along, 0.0), xp.minimum(along, 0.0))
     coasting = xp.where(speed >= 0.0, xp.minimum(along, speed), xp.maximum(along, speed))
     along = xp.where(phase == OPEN, coasting, along)
+    along = xp.where(start.braked_still, 0.0, along)
     driveline = along * start.rho
     free = start.engine_speed + engine_change
     slip = free - driveline
     crossed = (xp.absolute(slip) <= LOCK_SLIP) | (
         (slip * start.slip < 0.0)
-        & (start.inputs[5] == 1.0)
+        & (start.inputs[FRACTION] == 1.0)
         & clutch_holds(start, acceleration_per_g, xp)
     )
     locks = (phase == LOCKED) | (start.drive & crossed)

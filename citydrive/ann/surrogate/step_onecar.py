@@ -141,7 +141,10 @@ class StepOneCar(FloatCar):
         efficiency = p.driveline_efficiency
         free = self.free
         traction = torque * rho * efficiency * fraction if transmitting else 0.0
-        clutch = ((slip > 0) - (slip < 0)) * capacity
+        if slip != 0.0:
+            clutch = capacity if slip > 0.0 else -capacity
+        else:  # the way the engine's torque would make it slip if the lock breaks
+            clutch = capacity if torque >= 0.0 else -capacity
         engine = self.engine
         inputs = (
             speed,
@@ -170,8 +173,13 @@ class StepOneCar(FloatCar):
             clutch * engine,
         )
         drive = transmitting or (fraction > 0.0 and self.automatic)
+        braked_still = (
+            speed == 0.0
+            and brake + rolling >= capacity * rho * efficiency
+            and (engagement >= 1.0 or not self.automatic)
+        )
 
-        # the phase and its network (step_engine.NetworkEngine._one)
+        # the phase and its network (step_engine.NetworkEngine._many)
         lock_phase = transmitting and abs(slip) <= LOCK_SLIP and fraction == 1.0
         change = 0.0
         holds = False
@@ -187,6 +195,8 @@ class StepOneCar(FloatCar):
         along = max(along, 0.0) if speed >= 0.0 else min(along, 0.0)
         if not drive:
             along = min(along, speed) if speed >= 0.0 else max(along, speed)
+        if braked_still:
+            along = 0.0
         end_driveline = along * rho
         free_speed = w + change
         end_slip = free_speed - end_driveline
