@@ -61,7 +61,9 @@ VARYING = len(VARYING_NAMES)
 
 class FoldedNets:
     """Networks evaluated side by side as one: the input scaling folded into the weights,
-    logsig written as tanh, the car-and-gear constant inputs folded into per-gear biases.
+    the car-and-gear constant inputs folded into per-gear biases, and the hidden layers
+    side by side (logsig as 1 / (1 + exp(-z)): numpy's exp is about three times quicker
+    than its tanh on a batch).
 
     Args:
         nets: the networks (same inputs).
@@ -70,7 +72,7 @@ class FoldedNets:
     """
 
     def __init__(self, nets: Sequence[PhaseNet], constants: np.ndarray, ablate: bool = False):
-        rows, hidden_biases, out_biases, halves = [], [], [], []
+        rows, hidden_biases, out_biases, outs = [], [], [], []
         for net in nets:
             layers = net.network.layers(net.weights)
             if len(layers) != 2:
@@ -79,26 +81,25 @@ class FoldedNets:
             w, b = layers[0].weights * gain, layers[0].biases + layers[0].weights @ offset
             direct = net.network.direct_weights(net.weights)[0]
             d, c = direct * gain, layers[1].biases[0] + direct @ offset
-            v = layers[1].weights[0]
-            # logsig(z) = 0.5 + 0.5 tanh(z / 2)
-            hidden_biases.append(0.5 * (b + constants @ w[:, VARYING:].T))
-            out_biases.append(c + constants @ d[VARYING:] + 0.5 * v.sum())
-            rows.append((0.5 * w[:, :VARYING], d[:VARYING]))
-            halves.append(0.5 * v)
+            # the hidden layer's input, negated: logsig(z) = 1 / (1 + exp(-z))
+            hidden_biases.append(-(b + constants @ w[:, VARYING:].T))
+            out_biases.append(c + constants @ d[VARYING:])
+            rows.append((-w[:, :VARYING], d[:VARYING]))
+            outs.append(layers[1].weights[0])
         self.count = len(nets)
-        self.sizes = [len(h) for h in halves]
         self.matrix = np.vstack([m for m, _ in rows] + [np.stack([d for _, d in rows])])
-        """(hidden units + nets, varying inputs)."""
+        """(hidden units + nets, varying inputs): the hidden layers' weights (negated), then
+        the direct connections."""
         self.hidden_bias = np.concatenate(hidden_biases, axis=-1)
-        """(cars, gear index, hidden units)."""
+        """(cars, gear index, hidden units), negated."""
         self.output_bias = np.stack(out_biases, axis=-1)
         """(cars, gear index, nets)."""
-        self.output_weights = np.zeros((sum(self.sizes), self.count))
+        self.hidden = sum(len(v) for v in outs)
+        self.output_weights = np.zeros((self.hidden, self.count))
         start = 0
-        for index, half in enumerate(halves):
-            self.output_weights[start : start + len(half), index] = half
-            start += len(half)
-        self.hidden = start
+        for index, v in enumerate(outs):
+            self.output_weights[start : start + len(v), index] = v
+            start += len(v)
         self.means = np.array([net.output_mean for net in nets])
         self.ablate = ablate
         self._first_car = {
@@ -112,16 +113,22 @@ class FoldedNets:
             return self.means
         hidden_bias, output_bias = self._first_car[gear]
         z = self.matrix @ np.array(inputs)
-        t = np.tanh(z[: self.hidden] + hidden_bias)
-        return z[self.hidden :] + output_bias + t @ self.output_weights
+        with np.errstate(over="ignore"):  # exp(+large) is inf: the unit is off, 1 / inf is 0
+            logsig = 1.0 / (1.0 + np.exp(z[: self.hidden] + hidden_bias))
+        return z[self.hidden :] + output_bias + logsig @ self.output_weights
 
     def many(self, inputs: np.ndarray, cars: np.ndarray, gear: np.ndarray) -> np.ndarray:
         """(samples, nets) for (samples, varying inputs) of the batch rows `cars`."""
         if self.ablate:
             return np.broadcast_to(self.means, (len(cars), self.count))
         z = inputs @ self.matrix.T
-        t = np.tanh(z[:, : self.hidden] + self.hidden_bias[cars, gear + 1])
-        return z[:, self.hidden :] + self.output_bias[cars, gear + 1] + t @ self.output_weights
+        hidden = z[:, : self.hidden]
+        hidden += self.hidden_bias[cars, gear + 1]
+        with np.errstate(over="ignore"):
+            np.exp(hidden, out=hidden)
+        hidden += 1.0
+        np.reciprocal(hidden, out=hidden)
+        return z[:, self.hidden :] + self.output_bias[cars, gear + 1] + hidden @ self.output_weights
 
 
 class NetworkEngine:
