@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import argparse
+
 import numpy as np
 import pytest
 
@@ -9,6 +11,7 @@ from citydrive.ann.nn.network import FeedForwardNetwork, nguyen_widrow
 from citydrive.ann.nn.training import TrainingData
 from citydrive.ann.surrogate.step_train import StepSettings, train_step_model
 from citydrive.cars import load_cars
+from citydrive.cli import ann_command
 
 TINY = StepSettings(
     fleet_size=6,
@@ -73,3 +76,12 @@ def overfitting_case():
 def tiny_model():
     """The network engine's nets trained with `TINY` on the shipped cars."""
     return train_step_model(load_cars(), TINY)
+
+
+def run_ann(argv: list[str]) -> int:
+    """Run `citydrive ann ...` with the arguments `argv` (from "ann" on); its exit code."""
+    parser = argparse.ArgumentParser(prog="citydrive")
+    commands = parser.add_subparsers(dest="command", required=True)
+    ann_command.register(commands)
+    args = parser.parse_args(argv)
+    return args.run(args)

@@ -6,6 +6,7 @@ import argparse
 import json
 
 import pytest
+from conftest import run_ann
 
 from citydrive.cli import ann_command
 from citydrive.cli.ann_command import run_paper_table
@@ -13,16 +14,8 @@ from citydrive.cli.ann_command import run_paper_table
 MODELS = ("SCG6", "SCG7", "SCG8", "LM6", "LM7", "LM8")
 
 
-def _run(argv):
-    parser = argparse.ArgumentParser(prog="citydrive")
-    commands = parser.add_subparsers(dest="command", required=True)
-    ann_command.register(commands)
-    args = parser.parse_args(argv)
-    return args.run(args)
-
-
 def test_paper_table_with_tiny_epochs_prints_all_six_rows(capsys):
-    assert _run(["ann", "paper-table", "--seeds", "1", "--epochs", "3", "--show", "1"]) == 0
+    assert run_ann(["ann", "paper-table", "--seeds", "1", "--epochs", "3", "--show", "1"]) == 0
     out, err = capsys.readouterr()
     for model in MODELS:
         assert f"\n{model:<5} train" in out and f"\n{model:<5} test" in out
@@ -32,7 +25,7 @@ def test_paper_table_with_tiny_epochs_prints_all_six_rows(capsys):
 
 
 def test_paper_table_json(capsys):
-    assert _run(["ann", "paper-table", "--json", "--seeds", "1", "--epochs", "2"]) == 0
+    assert run_ann(["ann", "paper-table", "--json", "--seeds", "1", "--epochs", "2"]) == 0
     out, _ = capsys.readouterr()
     result = json.loads(out)
     assert list(result["models"]) == list(MODELS)
@@ -66,15 +59,15 @@ def test_ctrl_c_stops_the_table_and_reports_what_was_done(monkeypatch, capsys):
 
 
 def test_dataset_command(capsys):
-    assert _run(["ann", "dataset"]) == 0
+    assert run_ann(["ann", "dataset"]) == 0
     out, _ = capsys.readouterr()
     assert "2454 rows (chained runs)" in out and "20 (car, gear) groups" in out
     assert "c_r/c_a = 29.97" in out
-    assert _run(["ann", "dataset", "--json", "--start", "rest"]) == 0
+    assert run_ann(["ann", "dataset", "--json", "--start", "rest"]) == 0
     result = json.loads(capsys.readouterr().out)
     assert result["train"] == 1874 and result["test"] == 40 and len(result["test_counts"]) == 24
 
 
 def test_bad_numbers_are_refused():
     with pytest.raises(SystemExit):
-        _run(["ann", "paper-table", "--seeds", "0"])
+        run_ann(["ann", "paper-table", "--seeds", "0"])

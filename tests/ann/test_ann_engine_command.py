@@ -3,30 +3,21 @@ networks."""
 
 from __future__ import annotations
 
-import argparse
 import json
 
 import pytest
+from conftest import run_ann
 
 from citydrive.ann.surrogate import step_train
 from citydrive.ann.surrogate.step_model import NET_NAMES, load_step_model
-from citydrive.cli import ann_command
 
 TINY = ["--fleet", "6", "--steps", "120", "--samples", "300", "--epochs", "2"]
-
-
-def _run(argv):
-    parser = argparse.ArgumentParser(prog="citydrive")
-    commands = parser.add_subparsers(dest="command", required=True)
-    ann_command.register(commands)
-    args = parser.parse_args(argv)
-    return args.run(args)
 
 
 def test_train_writes_a_loadable_weight_file_with_its_settings(tmp_path, capsys):
     out = tmp_path / "step.npz"
     argv = ["ann", "train", "--seed", "4", "--out", str(out), *TINY, "--leave-out", "megane"]
-    assert _run(argv) == 0
+    assert run_ann(argv) == 0
     model = load_step_model(out)
     assert "megane" not in model.info["cars"] and model.info["settings"]["seed"] == 4
     assert model.info["settings"]["locked_samples"] == 300 and not model.info["interrupted"]
@@ -46,7 +37,7 @@ def test_ctrl_c_writes_the_best_weights_so_far_and_exits_130(tmp_path, monkeypat
 
     monkeypatch.setattr(step_train, "train_levenberg_marquardt", interrupted_at_epoch_1)
     out = tmp_path / "step.npz"
-    assert _run(["ann", "train", "--out", str(out), *TINY]) == 130
+    assert run_ann(["ann", "train", "--out", str(out), *TINY]) == 130
     model = load_step_model(out)
     assert model.info["interrupted"] and set(model.nets) == set(NET_NAMES)
     assert "interrupted: the best weights so far" in capsys.readouterr().out
@@ -54,11 +45,11 @@ def test_ctrl_c_writes_the_best_weights_so_far_and_exits_130(tmp_path, monkeypat
 
 def test_the_engine_option_is_gone():
     with pytest.raises(SystemExit):
-        _run(["ann", "check", "--engine", "ann-step"])
+        run_ann(["ann", "check", "--engine", "ann-step"])
 
 
 def test_check_reports_the_figures_as_json(capsys):
-    _run(["ann", "check", "--car", "civic", "--gearbox", "manual", "--json"])
+    run_ann(["ann", "check", "--car", "civic", "--gearbox", "manual", "--json"])
     report = json.loads(capsys.readouterr().out)
     assert report["fingerprint_problems"] == [] and report["range_problems"] == {"civic": []}
     (row,) = report["acceleration"]
@@ -76,7 +67,7 @@ def test_check_reports_the_figures_as_json(capsys):
 
 
 def test_check_prints_markdown(capsys):
-    _run(["ann", "check", "--car", "megane", "--gearbox", "automatic"])
+    run_ann(["ann", "check", "--car", "megane", "--gearbox", "automatic"])
     out = capsys.readouterr().out
     assert "fingerprints: match" in out and "megane: inside the training range" in out
     assert out.count("| megane | automatic |") == 2  # with the networks and the ablation

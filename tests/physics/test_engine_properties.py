@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from engine_strategies import CONTROLS, vehicle_states
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -18,26 +19,8 @@ ENGINES = [PhysicsEngine(car) for car in CARS] + [
 ENGINES += [PaperEngine(car) for car in CARS]
 DT = 0.1
 
-states = st.builds(
-    VehicleState,
-    heading=st.floats(-math.pi, math.pi),
-    speed=st.floats(-10.0, 55.0),
-    lateral_speed=st.floats(-1.0, 1.0),
-    yaw_rate=st.floats(-0.5, 0.5),
-    acceleration=st.floats(-10.0, 5.0),
-    engine_speed=st.floats(0.0, 800.0),
-    gear=st.integers(-1, 5),
-    shift_remaining=st.sampled_from([0.0, 0.2]),
-    engine_running=st.booleans(),
-)
-controls = st.builds(
-    Controls,
-    steer=st.floats(-1.0, 1.0),
-    throttle=st.floats(0.0, 1.0),
-    brake=st.floats(0.0, 1.0),
-    clutch=st.floats(0.0, 1.0),
-    gear_request=st.one_of(st.none(), st.integers(-1, 5)),
-)
+states = vehicle_states()
+controls = CONTROLS
 engines = st.sampled_from(ENGINES)
 
 
