@@ -117,7 +117,7 @@ class Pacer:
         """Wall time the last in-between call took [s]."""
 
     def restart(self, simulated: float) -> None:
-        """Count from now on (after a pause)."""
+        """Count from now on, `simulated` [s] due now (at the first tick, after a pause)."""
         self._origin = time.perf_counter()
         self._simulated_at_origin = simulated
 

@@ -216,6 +216,7 @@ class LessonSession:
         )
         self.state = self.engine.initial_state(*self.city.start_pose())
         self.city.start(self.state)
+        self.pacer.restart(self.t)  # the start's time is not made up by the first ticks
 
     def tick(self) -> bool:
         """One tick of the lesson; False once it has ended (`reason` says why)."""
