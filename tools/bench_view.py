@@ -8,16 +8,18 @@ screen and within 200 m for the first-person camera), the rest out of view withi
 the car (the view culls them); spread along the lanes by their length, never on the
 learner's car nor two on one spot. Timed: the drawing core onto an offscreen Surface, and the whole
 `ViewerListener` tick (events, HUD memory, drawing, flip) in a window on SDL's dummy video
-driver (no GPU: a flip is a memory copy). Road tiles (map camera) are rendered when the
+driver (no GPU: a flip is a memory copy), or on the one `SDL_VIDEODRIVER` names (x11 under
+Xvfb: the flip goes through an X server). Road tiles (map camera) are rendered when the
 camera first reaches them, so cold frames count in the p95. The recorded ticks are frozen
 out of the garbage collector's way (`gc.freeze`), as the view does with a lesson's start-up
 objects. With --json it prints the camera's `mean_ms`, `p95_ms` and `max_ms` of the whole
 tick (wall time), `cpu_p95_ms` (the CPU time this process spent on a frame: what a frame
 costs without the waits of a machine shared with other work), the load average, the mean
-`vehicles` per tick and `in_view` of them, and every path's figures under `rows`.
+`vehicles` per tick and `in_view` of them, the `video_driver`, and every path's figures
+under `rows`.
 
 With --realtime S it also drives a real-time lesson of S seconds (long mixed, its own
-traffic) in the dummy window with the camera and reports whether its 10 Hz tick kept time
+traffic) in the window with the camera and reports whether its 10 Hz tick kept time
 while the view drew it and its in-between frames: each tick's delay behind its schedule
 (counted from the first tick), and the ticks more than `LATE_MS` late; then the same lesson
 without a window, for the pace the machine itself keeps.
@@ -61,6 +63,8 @@ from citydrive.world.snapshot import NearbyVehicle
 
 GOAL_MS = 1000.0 / 60.0
 """[ms]"""
+DRIVER = os.environ["SDL_VIDEODRIVER"]
+"""SDL's video driver of the window."""
 LATE_MS = 10.0
 """A real-time tick this far behind its schedule counts as late [ms]."""
 
@@ -175,7 +179,7 @@ class _TickClock:
 
 
 def realtime(camera: str | None, seconds: float) -> dict:
-    """A real-time lesson drawn in the dummy window through `camera` (None: no window, the
+    """A real-time lesson drawn in the window through `camera` (None: no window, the
     machine's own pace): ticks, in-between frames, frames a second, each tick's delay
     behind schedule [ms]."""
     clock = _TickClock()
@@ -289,7 +293,7 @@ def main() -> int:
 
     rows = [
         summary("drawing core, offscreen Surface", core, core_cpu),
-        summary("ViewerListener tick, dummy window + flip", full, full_cpu),
+        summary(f"ViewerListener tick, {DRIVER} window + flip", full, full_cpu),
     ]
     gc.unfreeze()
     # the real-time lesson runs as the command line runs one: without the 600 crowded ticks
@@ -316,6 +320,7 @@ def main() -> int:
                     "in_view": shown,
                     "tiles": tiles,
                     "size": list(DEFAULT_SIZE),
+                    "video_driver": DRIVER,
                     "realtime": paced,
                     "realtime_without_window": bare,
                 },
@@ -333,7 +338,7 @@ def main() -> int:
         f"{platform.processor() or platform.machine()}, {os.cpu_count()} CPUs, Python "
         f"{platform.python_version()}, pygame {pygame.version.ver} (SDL "
         f"{'.'.join(map(str, pygame.get_sdl_version()))}), video driver "
-        f"{os.environ['SDL_VIDEODRIVER']}; {frames} ticks of '{spec.name}'; renderer "
+        f"{DRIVER}; {frames} ticks of '{spec.name}'; renderer "
         f"set-up {setup_ms:.0f} ms; {tiles} road tiles of {TILE_SIZE} px rendered on the way "
         f"(map camera at {DEFAULT_ZOOM:g} px/m)."
     )
