@@ -5,6 +5,10 @@ from __future__ import annotations
 import os
 
 os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
+# SDL shows the window's surface directly (MIT-SHM on X11), not through OpenGL, which it
+# otherwise takes for any OpenGL driver: without a GPU (Mesa's llvmpipe) that costs 7-9 ms
+# a flip at 1280 x 720 against 0.4 ms (BENCHMARKS.md, "The view")
+os.environ.setdefault("SDL_FRAMEBUFFER_ACCELERATION", "0")
 import pygame
 
 from citydrive.viewer.display import NO_DISPLAY, NoDisplayError, display_available
