@@ -7,6 +7,12 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
+
+# Property tests draw the same examples on every run, as everything else here is seeded: a
+# run cannot turn red on a fresh draw (a new example found by hand goes in with @example).
+settings.register_profile("seeded", derandomize=True)
+settings.load_profile("seeded")
 
 SUMO_HINTS = (
     "citydrive.city",

@@ -66,12 +66,15 @@ def test_brakes_hold_a_standing_car(engine, state, control):
 def test_no_energy_gain_without_drive(state, control, car):
     """With the engine disconnected (neutral), nothing makes the car faster: the longitudinal
     speed grows by no more than the yaw turns sideways speed into it (r v_y, in the car's
-    frame), and above the kinematic range the kinetic energy never grows."""
+    frame, at the larger yaw rate and side-slip of the step's start and end), and above the
+    kinematic range the kinetic energy never grows."""
     engine = PhysicsEngine(car)
     free = VehicleState(**{**state.__dict__, "gear": 0})
     control = Controls(**{**control.__dict__, "gear_request": None})
     new = engine.step(free, control, DT)
-    turned_in = DT * max(free.yaw_rate * free.lateral_speed, 0.0)
+    # the yaw the steering builds within the step turns side-slip into speed as well
+    yaw = max(abs(free.yaw_rate), abs(new.yaw_rate))
+    turned_in = DT * yaw * max(abs(free.lateral_speed), abs(new.lateral_speed))
     assert abs(new.speed) <= abs(free.speed) + turned_in + 1e-9
     if free.speed >= DYNAMIC_ABOVE and new.speed >= DYNAMIC_ABOVE:
         before = free.speed**2 + free.lateral_speed**2
