@@ -48,6 +48,7 @@ os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
 
 import numpy as np
 import pygame
+from view_screenshots import TickRecorder
 
 from citydrive.lesson.catalogue import find_lesson
 from citydrive.lesson.loop import run_lesson
@@ -67,23 +68,6 @@ DRIVER = os.environ["SDL_VIDEODRIVER"]
 """SDL's video driver of the window."""
 LATE_MS = 10.0
 """A real-time tick this far behind its schedule counts as late [ms]."""
-
-
-class _Recorder:
-    def __init__(self):
-        self.info, self.ticks = None, []
-
-    def lesson_started(self, info):
-        self.info = info
-
-    def lesson_tick(self, tick):
-        self.ticks.append(tick)
-
-    def lesson_paused(self, t, paused_by):
-        pass
-
-    def lesson_ended(self, outcome):
-        pass
 
 
 FIRST_PERSON_RANGE = 200.0
@@ -243,7 +227,7 @@ def main() -> int:
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
 
-    recorder = _Recorder()
+    recorder = TickRecorder()
     spec = find_lesson("long-mixed").with_overrides(duration=args.seconds)
     with TemporaryDirectory() as scratch:
         run_lesson(spec, Path(scratch), listeners=[recorder])

@@ -36,7 +36,9 @@ SIGNAL_CAMERAS = ("first-person", "chase")
 """The cameras pictured at the signalised junction."""
 
 
-class _Recorder:
+class TickRecorder:
+    """A lesson listener that keeps the lesson's start and every tick in memory."""
+
     def __init__(self):
         self.info, self.ticks = None, []
 
@@ -56,7 +58,7 @@ class _Recorder:
 def shoot(lesson: str, at: float, cameras, out: Path, prefix: str) -> None:
     """Drive `lesson` to time `at` [s] and save its last tick through each of `cameras` as
     `<out>/<prefix><camera>.png`."""
-    recorder = _Recorder()
+    recorder = TickRecorder()
     spec = find_lesson(lesson).with_overrides(duration=at)
     with TemporaryDirectory() as scratch:
         run_lesson(spec, Path(scratch), listeners=[recorder])

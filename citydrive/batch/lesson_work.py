@@ -34,7 +34,12 @@ def outcome_fields(out_dir: Path) -> dict[str, Any]:
     `violations.json`)."""
     summary = json.loads((out_dir / "summary.json").read_text(encoding="utf-8"))
     judged = json.loads((out_dir / "violations.json").read_text(encoding="utf-8"))
-    violations = judged["violations"]
+    return judged_outcome(summary, judged["violations"], judged["verdict"])
+
+
+def judged_outcome(summary: dict, violations: list[dict], verdict: dict) -> dict[str, Any]:
+    """A row's outcome fields from a lesson's summary, its violations and its verdict (as
+    `summary.json` and `violations.json` have them)."""
     row = empty_outcome(None)
     row.update(
         distance_m=summary["distance_m"],
@@ -44,7 +49,7 @@ def outcome_fields(out_dir: Path) -> dict[str, Any]:
         violations=len(violations),
         rules=dict(sorted(Counter(v["rule"] for v in violations).items())),
         faults=[{k: v.get(k) for k in FAULT_FIELDS} for v in violations],
-        verdict=verdict_title(judged["verdict"]),
+        verdict=verdict_title(verdict),
     )
     return row
 

@@ -6,14 +6,13 @@ from __future__ import annotations
 
 import json
 import time
-from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import citydrive
 from citydrive.batch.keys import KEY_LAYOUT, SHORT, document_key, file_sha256
-from citydrive.batch.lesson_work import FAULT_FIELDS, error_text
+from citydrive.batch.lesson_work import error_text, judged_outcome
 from citydrive.batch.rows import empty_outcome
 from citydrive.batch.tasks import network_name
 from citydrive.lesson.log import LOG_NAME
@@ -22,7 +21,7 @@ from citydrive.lesson.world_log import WORLD_LOG
 from citydrive.report.build import DEFAULT_PROFILE
 from citydrive.report.rescore import rescore
 from citydrive.report.source import read_lesson_dir
-from citydrive.rules import judge, load_profile, verdict_title
+from citydrive.rules import judge, load_profile
 from citydrive.rules.profile import profile_path
 
 RESCORED_DIR = "rescored"
@@ -96,18 +95,7 @@ def rescore_folder(source: Path, profile_name: str, out_dir: Path) -> dict[str, 
     found = [v.to_dict() for v in violations]
     document = {"profile": profile.name, "verdict": verdict.to_dict(), "violations": found}
     write_json(out_dir / "violations.json", document)
-    row = empty_outcome(None)
-    row.update(
-        distance_m=summary["distance_m"],
-        simulated_s=summary["simulated_seconds"],
-        completed=summary["completed"],
-        reason=summary["reason"],
-        violations=len(found),
-        rules=dict(sorted(Counter(v["rule"] for v in found).items())),
-        faults=[{k: v.get(k) for k in FAULT_FIELDS} for v in found],
-        verdict=verdict_title(verdict.to_dict()),
-    )
-    return row
+    return judged_outcome(summary, found, verdict.to_dict())
 
 
 def recorded_folders(folders: list[Path]) -> list[Path]:
