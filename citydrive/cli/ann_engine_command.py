@@ -31,9 +31,15 @@ def register(actions) -> None:
     train.add_argument("--seed", type=int, default=0, help="(default 0)")
     train.add_argument("--out", type=Path, help="weight file (default: the shipped one)")
     train.add_argument("--epochs", type=positive_int, help="(default: the engine's)")
-    train.add_argument("--samples", type=positive_int, help="training samples per net")
+    train.add_argument("--samples", type=positive_int, help="training samples of every net (unless its own option says)")
     train.add_argument("--fleet", type=positive_int, help="cars per gearbox")
     train.add_argument("--steps", type=positive_int, help="steps per car")
+    train.add_argument("--hidden", type=positive_int, help="hidden units of the open nets")
+    train.add_argument("--locked-hidden", type=positive_int, help="of the locked net")
+    train.add_argument("--locked-samples", type=positive_int, help="of the locked net")
+    train.add_argument("--slipping-hidden", type=positive_int, help="of the slipping nets")
+    train.add_argument("--slipping-samples", type=positive_int, help="of the slipping nets")
+    train.add_argument("--scg-epochs", type=int, help="SCG's epochs, reported beside LM")
     train.add_argument(
         "--leave-out", metavar="CAR", action="append", default=[], help="train without this car"
     )
@@ -56,10 +62,16 @@ def _sizes(args: argparse.Namespace) -> dict:
     """The size options given on the command line, as settings fields."""
     given = {
         "epochs": args.epochs,
-        "samples": args.samples,
         "fleet_size": args.fleet,
         "steps": args.steps,
+        "hidden": args.hidden,
+        "locked_hidden": args.locked_hidden,
+        "slipping_hidden": args.slipping_hidden,
+        "scg_epochs": args.scg_epochs,
     }
+    # --samples sizes every net's sample unless the net's own option does
+    for field in ("samples", "locked_samples", "slipping_samples"):
+        given[field] = getattr(args, field) or args.samples
     return {k: v for k, v in given.items() if v is not None}
 
 
@@ -70,10 +82,7 @@ def run_train(args: argparse.Namespace) -> int:
     from citydrive.ann.surrogate.step_train import StepSettings, train_step_model
 
     cars = [c for c in load_cars() if c.name not in set(args.leave_out)]
-    sizes = _sizes(args)
-    if "samples" in sizes:
-        sizes["slipping_samples"] = sizes["locked_samples"] = sizes["samples"]
-    settings = StepSettings(seed=args.seed, **sizes)
+    settings = StepSettings(seed=args.seed, **_sizes(args))
     out = args.out or STEP_WEIGHTS
 
     def note(text: str) -> None:

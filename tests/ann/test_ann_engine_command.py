@@ -25,6 +25,17 @@ def test_train_writes_a_loadable_weight_file_with_its_settings(tmp_path, capsys)
     assert "slipping_engine" in err and "2/2" in err
 
 
+def test_train_takes_each_nets_size(tmp_path):
+    out = tmp_path / "step.npz"
+    sizes = ["--locked-hidden", "3", "--slipping-samples", "200", "--scg-epochs", "0"]
+    assert run_ann(["ann", "train", "--out", str(out), *TINY, *sizes]) == 0
+    model = load_step_model(out)
+    assert model.nets["locked_acceleration"].layer_sizes[1] == 3
+    settings = model.info["settings"]
+    assert (settings["locked_samples"], settings["slipping_samples"]) == (300, 200)
+    assert settings["scg_epochs"] == 0
+
+
 def test_ctrl_c_writes_the_best_weights_so_far_and_exits_130(tmp_path, monkeypatch, capsys):
     original = step_train.train_levenberg_marquardt
 
