@@ -31,7 +31,7 @@ def register(actions) -> None:
     train.add_argument("--seed", type=int, default=0, help="(default 0)")
     train.add_argument("--out", type=Path, help="weight file (default: the shipped one)")
     train.add_argument("--epochs", type=positive_int, help="(default: the engine's)")
-    train.add_argument("--samples", type=positive_int, help="training samples of every net (unless its own option says)")
+    train.add_argument("--samples", type=positive_int, help="samples of every net")
     train.add_argument("--fleet", type=positive_int, help="cars per gearbox")
     train.add_argument("--steps", type=positive_int, help="steps per car")
     train.add_argument("--hidden", type=positive_int, help="hidden units of the open nets")
